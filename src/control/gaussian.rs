@@ -1,0 +1,90 @@
+//! Williams' REINFORCE with a bounded Gaussian (Eq. 8-12).
+
+use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
+use serde::{Deserialize, Serialize};
+
+/// Bounds of the drawn θ (also of μ) and of σ.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RecBounds {
+    /// Lower bound of θ and μ.
+    pub theta_min: f64,
+    /// Upper bound of θ and μ.
+    pub theta_max: f64,
+    /// Lower bound of σ (> 0).
+    pub sigma_min: f64,
+    /// Upper bound of σ.
+    pub sigma_max: f64,
+}
+
+/// One Gaussian `N(μ, σ)` over a bounded scalar θ, learned by REINFORCE with
+/// a reinforcement-comparison baseline ρ̄.
+///
+/// It is independent of what θ means: REC uses it for exploration
+/// parameters, and it serves any other scalar to be meta-learned.
+///
+/// ```
+/// use rec_lambda::control::{GaussianReinforce, RecBounds};
+/// let bounds = RecBounds { theta_min: 0.0, theta_max: 1.0, sigma_min: 0.001, sigma_max: 5.0 };
+/// let mut learner = GaussianReinforce::new(0.5, 0.5, bounds, 0.1);
+/// // θ = 0.7 earned ρ = 2 against baseline 0: μ moves towards 0.7.
+/// learner.update(0.7, 2.0);
+/// assert!((learner.mu() - 0.54).abs() < 1e-15);     // 0.5 + 0.1·2·0.2
+/// assert!((learner.baseline() - 0.2).abs() < 1e-15); // 0 + 0.1·(2 − 0)
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GaussianReinforce {
+    mu: f64,
+    sigma: f64,
+    baseline: f64,
+    bounds: RecBounds,
+    step_size: f64,
+}
+
+impl GaussianReinforce {
+    /// A learner at `N(mu, sigma)` with baseline ρ̄ = 0 and step size α.
+    pub fn new(mu: f64, sigma: f64, bounds: RecBounds, step_size: f64) -> Self {
+        Self { mu, sigma, baseline: 0.0, bounds, step_size }
+    }
+
+    /// The mean μ.
+    pub fn mu(&self) -> f64 {
+        self.mu
+    }
+
+    /// The standard deviation σ.
+    pub fn sigma(&self) -> f64 {
+        self.sigma
+    }
+
+    /// The baseline ρ̄.
+    pub fn baseline(&self) -> f64 {
+        self.baseline
+    }
+
+    /// Eq. 8: θ ~ bound[N(μ, σ)], clipped into `[theta_min, theta_max]`.
+    pub fn draw<R: Rng + ?Sized>(&self, rng: &mut R) -> f64 {
+        let z: f64 = StandardNormal.sample(rng);
+        (self.mu + self.sigma * z).clamp(self.bounds.theta_min, self.bounds.theta_max)
+    }
+
+    /// Learns from the performance `rho` that the drawn `theta` earned.
+    ///
+    /// With Williams' step size α_R = α·σ², Eq. 9 and 10 become A1:34-35:
+    /// the σ² of α_R cancels against the gradient's denominators, which is
+    /// how it is computed here (exactly, without the round trip). μ and σ
+    /// update simultaneously from their old values; ρ̄ follows (Eq. 12).
+    pub fn update(&mut self, theta: f64, rho: f64) {
+        let RecBounds { theta_min, theta_max, sigma_min, sigma_max } = self.bounds;
+        let (mu, sigma) = (self.mu, self.sigma);
+        let advantage = rho - self.baseline;
+        let deviation = theta - mu;
+        // Eq. 9 / A1:34
+        self.mu = (mu + self.step_size * advantage * deviation).clamp(theta_min, theta_max);
+        // Eq. 10 / A1:35
+        self.sigma = (sigma + self.step_size * advantage * (deviation * deviation - sigma * sigma) / sigma)
+            .clamp(sigma_min, sigma_max);
+        // Eq. 12 / A1:36
+        self.baseline += self.step_size * advantage;
+    }
+}

@@ -1,0 +1,115 @@
+//! The two REC variants: local (per state, per step) and global (per episode).
+
+use rand::Rng;
+
+use super::{ExplorationControl, GaussianReinforce, RecParams};
+use crate::policy::ParameterScale;
+
+/// Local REC (Eq. 8-12, A1:5-6 and A1:33-36): a Gaussian per state.
+///
+/// Before each action in `s` it draws θ from `N(μ(s), σ(s))`; after the step
+/// it reinforces that θ with `ρ = r + γ·max_b Q(s',b)` against ρ̄(s).
+///
+/// ```
+/// use rec_lambda::control::{ExplorationControl, RecLocal, RecParams};
+/// use rec_lambda::policy::ParameterScale;
+/// let mut rng = rec_lambda::run::run_rng(1, 0, 0);
+/// let params = RecParams::defaults(ParameterScale::Linear, 0.1);
+/// let mut rec = RecLocal::new(25, ParameterScale::Linear, params);
+/// let epsilon = rec.parameter(0, &mut rng);
+/// assert!((0.0..=1.0).contains(&epsilon));
+/// rec.observe_step(0, 1.0);
+/// assert_ne!(rec.learner(0).mu(), 0.5); // μ(0) moved; other states did not
+/// assert_eq!(rec.learner(1).mu(), 0.5);
+/// ```
+#[derive(Debug, Clone)]
+pub struct RecLocal {
+    learners: Vec<GaussianReinforce>,
+    scale: ParameterScale,
+    theta: f64,
+}
+
+impl RecLocal {
+    /// One learner per state, each starting from `params`.
+    pub fn new(num_states: usize, scale: ParameterScale, params: RecParams) -> Self {
+        Self { learners: vec![params.learner(); num_states], scale, theta: params.mu_init }
+    }
+
+    /// The Gaussian of `state`.
+    pub fn learner(&self, state: usize) -> &GaussianReinforce {
+        &self.learners[state]
+    }
+
+    /// The Gaussians of all states, by state.
+    pub fn learners(&self) -> &[GaussianReinforce] {
+        &self.learners
+    }
+}
+
+impl ExplorationControl for RecLocal {
+    fn parameter<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> f64 {
+        self.theta = self.learners[state].draw(rng);
+        self.scale.value(self.theta)
+    }
+
+    fn observe_step(&mut self, state: usize, rho: f64) {
+        self.learners[state].update(self.theta, rho);
+    }
+
+    fn wants_step_feedback(&self) -> bool {
+        true
+    }
+}
+
+/// Global REC (Eq. 13): one stateless Gaussian, as the tasks here have a
+/// single start state. θ is drawn at the start of an episode, held for all of
+/// it, and reinforced with the episode's undiscounted return.
+///
+/// ```
+/// use rec_lambda::control::{ExplorationControl, RecGlobal, RecParams};
+/// use rec_lambda::policy::ParameterScale;
+/// let mut rng = rec_lambda::run::run_rng(1, 0, 0);
+/// let mut rec = RecGlobal::new(ParameterScale::Log, RecParams::defaults(ParameterScale::Log, 0.5));
+/// rec.begin_episode(&mut rng);
+/// let tau = rec.parameter(0, &mut rng);
+/// assert_eq!(rec.parameter(7, &mut rng), tau); // held for the whole episode
+/// ```
+#[derive(Debug, Clone)]
+pub struct RecGlobal {
+    learner: GaussianReinforce,
+    scale: ParameterScale,
+    theta: f64,
+    value: f64,
+}
+
+impl RecGlobal {
+    /// A learner starting from `params`.
+    pub fn new(scale: ParameterScale, params: RecParams) -> Self {
+        Self { learner: params.learner(), scale, theta: params.mu_init, value: scale.value(params.mu_init) }
+    }
+
+    /// The Gaussian.
+    pub fn learner(&self) -> &GaussianReinforce {
+        &self.learner
+    }
+
+    /// The θ of the current episode.
+    pub fn theta(&self) -> f64 {
+        self.theta
+    }
+}
+
+impl ExplorationControl for RecGlobal {
+    fn begin_episode<R: Rng + ?Sized>(&mut self, rng: &mut R) {
+        self.theta = self.learner.draw(rng);
+        self.value = self.scale.value(self.theta);
+    }
+
+    fn parameter<R: Rng + ?Sized>(&mut self, _state: usize, _rng: &mut R) -> f64 {
+        self.value
+    }
+
+    fn end_episode(&mut self, episode_return: f64) {
+        self.learner.update(self.theta, episode_return);
+    }
+}

@@ -1,0 +1,199 @@
+//! The crawling robot of Section 4.1: a 5 × 5 grid of joint positions.
+
+use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+use super::{Environment, Step};
+
+/// Grid side: each of the two joints has this many positions.
+pub const SIDE: usize = 5;
+
+/// The robot's measured reward model, `data/crawler-reward-model.csv`
+/// (wheel-encoder ticks per arm move, from the paper's first author's public
+/// repository `micheltokic/crawlingrobot`), embedded at compile time.
+const MEASURED_MODEL_CSV: &str = include_str!("../../data/crawler-reward-model.csv");
+
+/// The four arm moves. UP decreases the row, LEFT decreases the column.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(usize)]
+pub enum CrawlerAction {
+    /// Row − 1.
+    Up = 0,
+    /// Row + 1.
+    Down = 1,
+    /// Column − 1.
+    Left = 2,
+    /// Column + 1.
+    Right = 3,
+}
+
+impl CrawlerAction {
+    /// All actions, in index order (the order of the model's columns).
+    pub const ALL: [CrawlerAction; 4] = [Self::Up, Self::Down, Self::Left, Self::Right];
+}
+
+/// A problem in a reward-model table.
+#[derive(Debug, thiserror::Error)]
+pub enum RewardModelError {
+    /// The CSV could not be read.
+    #[error("reward model: {0}")]
+    Csv(#[from] csv::Error),
+    /// A row names a state outside the 5 × 5 grid.
+    #[error("reward model: state ({row}, {col}) is outside the {SIDE} x {SIDE} grid")]
+    OutOfGrid {
+        /// Row as written.
+        row: usize,
+        /// Column as written.
+        col: usize,
+    },
+    /// A state appears twice or not at all.
+    #[error("reward model: state ({row}, {col}) is {problem}; each of the 25 states needs exactly one row")]
+    Coverage {
+        /// Row of the offending state.
+        row: usize,
+        /// Column of the offending state.
+        col: usize,
+        /// "listed twice" or "missing".
+        problem: &'static str,
+    },
+}
+
+/// Expected reward of every (state, action): `rewards[state][action]`, with
+/// `state = row · 5 + col`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RewardModel {
+    rewards: [[f64; 4]; SIDE * SIDE],
+}
+
+#[derive(serde::Deserialize)]
+struct ModelRow {
+    row: usize,
+    col: usize,
+    up: f64,
+    down: f64,
+    left: f64,
+    right: f64,
+}
+
+impl RewardModel {
+    /// The measured model of the real robot shipped with the crate.
+    ///
+    /// ```
+    /// use rec_lambda::env::{CrawlerAction, RewardModel};
+    /// let model = RewardModel::measured();
+    /// // (3,3) → DOWN pays 23 ticks, the largest entry of the table.
+    /// assert_eq!(model.expected_reward(3 * 5 + 3, CrawlerAction::Down as usize), 23.0);
+    /// ```
+    pub fn measured() -> Self {
+        Self::from_csv(MEASURED_MODEL_CSV.as_bytes())
+            .expect("the embedded reward model is checked by the test suite")
+    }
+
+    /// Reads a model in the format of `data/crawler-reward-model.csv`:
+    /// `#` comments, a header `row,col,up,down,left,right`, one row per state.
+    pub fn from_csv<R: std::io::Read>(reader: R) -> Result<Self, RewardModelError> {
+        let mut csv = csv::ReaderBuilder::new()
+            .comment(Some(b'#'))
+            .trim(csv::Trim::All)
+            .from_reader(reader);
+        let mut rewards = [[0.0; 4]; SIDE * SIDE];
+        let mut seen = [false; SIDE * SIDE];
+        for record in csv.deserialize() {
+            let r: ModelRow = record?;
+            if r.row >= SIDE || r.col >= SIDE {
+                return Err(RewardModelError::OutOfGrid { row: r.row, col: r.col });
+            }
+            let state = r.row * SIDE + r.col;
+            if std::mem::replace(&mut seen[state], true) {
+                return Err(RewardModelError::Coverage { row: r.row, col: r.col, problem: "listed twice" });
+            }
+            rewards[state] = [r.up, r.down, r.left, r.right];
+        }
+        if let Some(state) = seen.iter().position(|&s| !s) {
+            let (row, col) = (state / SIDE, state % SIDE);
+            return Err(RewardModelError::Coverage { row, col, problem: "missing" });
+        }
+        Ok(Self { rewards })
+    }
+
+    /// The model's reward for `action` in `state` (no noise).
+    pub fn expected_reward(&self, state: usize, action: usize) -> f64 {
+        self.rewards[state][action]
+    }
+}
+
+/// The crawling robot: 25 states `(row, col)`, start `(0, 0)`, four moves,
+/// the measured reward plus Gaussian noise. Continuing (never terminal).
+///
+/// ```
+/// use rec_lambda::env::{CrawlerAction, CrawlingRobot, Environment};
+/// let mut rng = rec_lambda::run::run_rng(7, 0, 0);
+/// let mut robot = CrawlingRobot::new(0.0); // no reward noise
+/// let start = robot.reset(&mut rng);
+/// assert_eq!(start, 0);
+/// let step = robot.step(CrawlerAction::Down as usize, &mut rng);
+/// assert_eq!((step.state, step.reward, step.terminal), (5, 0.0, false));
+/// ```
+#[derive(Debug, Clone)]
+pub struct CrawlingRobot {
+    model: RewardModel,
+    noise_sd: f64,
+    state: usize,
+}
+
+impl CrawlingRobot {
+    /// The robot with the measured reward model and reward noise of standard
+    /// deviation `noise_sd` (the paper: 1; 0 gives the noiseless model).
+    pub fn new(noise_sd: f64) -> Self {
+        Self::with_model(RewardModel::measured(), noise_sd)
+    }
+
+    /// The robot with a reward model of your own.
+    pub fn with_model(model: RewardModel, noise_sd: f64) -> Self {
+        Self { model, noise_sd, state: 0 }
+    }
+
+    /// The reward model.
+    pub fn model(&self) -> &RewardModel {
+        &self.model
+    }
+
+    /// Where `action` leads from `state`; a move into the border stays put.
+    pub fn successor(state: usize, action: usize) -> usize {
+        let (row, col) = (state / SIDE, state % SIDE);
+        let (row, col) = match action {
+            0 => (row.saturating_sub(1), col),
+            1 => ((row + 1).min(SIDE - 1), col),
+            2 => (row, col.saturating_sub(1)),
+            _ => (row, (col + 1).min(SIDE - 1)),
+        };
+        row * SIDE + col
+    }
+}
+
+impl Environment for CrawlingRobot {
+    fn num_states(&self) -> usize {
+        SIDE * SIDE
+    }
+
+    fn num_actions(&self) -> usize {
+        CrawlerAction::ALL.len()
+    }
+
+    fn reset<R: Rng + ?Sized>(&mut self, _rng: &mut R) -> usize {
+        self.state = 0;
+        self.state
+    }
+
+    fn step<R: Rng + ?Sized>(&mut self, action: usize, rng: &mut R) -> Step {
+        let mut reward = self.model.expected_reward(self.state, action);
+        // No draw at all when noise is off, so the noiseless robot consumes
+        // none of the run's random stream.
+        if self.noise_sd > 0.0 {
+            let z: f64 = StandardNormal.sample(rng);
+            reward += self.noise_sd * z;
+        }
+        self.state = Self::successor(self.state, action);
+        Step { state: self.state, reward, terminal: false }
+    }
+}

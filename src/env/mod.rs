@@ -1,0 +1,83 @@
+//! Environments: tabular tasks whose states and actions are indices.
+//!
+//! [`Environment`] is the one trait a task implements to be learned by
+//! [`QLambda`](crate::agent::QLambda). States are `0..num_states()`, actions
+//! `0..num_actions()` (the same action set in every state). An environment
+//! draws its randomness (start states, reward noise) from the run's generator,
+//! passed in on every call, so a run is reproducible from its seed alone.
+
+mod crawler;
+
+pub use crawler::{CrawlingRobot, CrawlerAction, RewardModel, RewardModelError};
+
+use rand::Rng;
+
+/// What one environment step returns.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step {
+    /// The successor state `s'`.
+    pub state: usize,
+    /// The reward `r`.
+    pub reward: f64,
+    /// Whether `s'` is terminal. A terminal successor has no future: Q(λ)
+    /// does not bootstrap from it. A step limit is *not* terminal.
+    pub terminal: bool,
+}
+
+/// A tabular task: states and actions are indices.
+///
+/// # Example
+///
+/// A two-state chain that pays 1 for action 1 in state 0 and ends there:
+///
+/// ```
+/// use rand::Rng;
+/// use rec_lambda::env::{Environment, Step};
+///
+/// struct Chain { state: usize }
+///
+/// impl Environment for Chain {
+///     fn num_states(&self) -> usize { 2 }
+///     fn num_actions(&self) -> usize { 2 }
+///     fn reset<R: Rng + ?Sized>(&mut self, _rng: &mut R) -> usize {
+///         self.state = 0;
+///         self.state
+///     }
+///     fn step<R: Rng + ?Sized>(&mut self, action: usize, _rng: &mut R) -> Step {
+///         let done = self.state == 0 && action == 1;
+///         self.state = usize::from(done);
+///         Step { state: self.state, reward: if done { 1.0 } else { 0.0 }, terminal: done }
+///     }
+/// }
+///
+/// let mut rng = rec_lambda::run::run_rng(1, 0, 0);
+/// let mut chain = Chain { state: 0 };
+/// assert_eq!(chain.reset(&mut rng), 0);
+/// assert_eq!(chain.step(1, &mut rng).reward, 1.0);
+/// ```
+pub trait Environment {
+    /// Number of states; states are `0..num_states()`.
+    fn num_states(&self) -> usize;
+
+    /// Number of actions in every state; actions are `0..num_actions()`.
+    fn num_actions(&self) -> usize;
+
+    /// Starts a new episode (or the single, endless one of a continuing task)
+    /// and returns the start state.
+    fn reset<R: Rng + ?Sized>(&mut self, rng: &mut R) -> usize;
+
+    /// Takes `action` in the current state.
+    fn step<R: Rng + ?Sized>(&mut self, action: usize, rng: &mut R) -> Step;
+
+    /// Names of the ways an episode can end at a terminal state, for
+    /// per-episode outcome statistics. Most tasks have one.
+    fn goal_names(&self) -> &'static [&'static str] {
+        &["goal"]
+    }
+
+    /// Index into [`goal_names`](Self::goal_names) of the terminal state the
+    /// last step reached. Only asked after a step that returned `terminal`.
+    fn goal_reached(&self) -> usize {
+        0
+    }
+}

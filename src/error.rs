@@ -1,0 +1,69 @@
+//! The library's error for a parameter outside its allowed range.
+
+/// A parameter value outside the range its equation allows.
+///
+/// `name` is the configuration key the value comes from (e.g. `lambda`), so a
+/// front end can point the user at the setting to fix.
+///
+/// ```
+/// use rec_lambda::agent::QLambdaParams;
+/// let err = QLambdaParams::new(0.1, 0.95, 1.5).unwrap_err();
+/// assert_eq!(err.name, "lambda");
+/// assert_eq!(err.to_string(), "lambda = 1.5 is out of range: allowed is 0 ≤ lambda ≤ 1");
+/// ```
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{name} = {value} is out of range: allowed is {allowed}")]
+pub struct ParameterError {
+    /// The parameter's configuration key.
+    pub name: &'static str,
+    /// The rejected value.
+    pub value: f64,
+    /// The allowed range, in words.
+    pub allowed: String,
+}
+
+/// Which values a parameter accepts. Every check rejects NaN.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Range {
+    /// `low < v ≤ high`.
+    OpenClosed(f64, f64),
+    /// `low ≤ v ≤ high`.
+    Closed(f64, f64),
+    /// `0 < v < ∞`.
+    Positive,
+    /// `0 ≤ v < ∞`.
+    NonNegative,
+    /// Any finite value.
+    Finite,
+}
+
+impl Range {
+    fn contains(self, v: f64) -> bool {
+        match self {
+            Range::OpenClosed(lo, hi) => lo < v && v <= hi,
+            Range::Closed(lo, hi) => lo <= v && v <= hi,
+            Range::Positive => v > 0.0 && v.is_finite(),
+            Range::NonNegative => v >= 0.0 && v.is_finite(),
+            Range::Finite => v.is_finite(),
+        }
+    }
+
+    /// Checks `value` of the parameter `name`.
+    pub(crate) fn check(self, name: &'static str, value: f64) -> Result<f64, ParameterError> {
+        if self.contains(value) {
+            Ok(value)
+        } else {
+            Err(ParameterError { name, value, allowed: self.describe(name) })
+        }
+    }
+
+    fn describe(self, name: &str) -> String {
+        match self {
+            Range::OpenClosed(lo, hi) => format!("{lo} < {name} ≤ {hi}"),
+            Range::Closed(lo, hi) => format!("{lo} ≤ {name} ≤ {hi}"),
+            Range::Positive => format!("a finite {name} > 0"),
+            Range::NonNegative => format!("a finite {name} ≥ 0"),
+            Range::Finite => format!("a finite {name}"),
+        }
+    }
+}

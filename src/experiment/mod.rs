@@ -1,0 +1,164 @@
+//! Experiments: cells of resolved settings, each run many times in parallel.
+//!
+//! A cell's runs are split into fixed chunks of [`CHUNK_RUNS`] runs. Chunks run
+//! in parallel (rayon); each folds its runs into its statistics in run order,
+//! and the chunks are merged in chunk order. The grouping never depends on the
+//! thread count, so neither do the bits of any result.
+
+mod record;
+mod spec;
+
+pub use record::{CellStats, ContinuingRecorder, EpisodicRecorder, MetricNames, bin_count};
+pub use spec::{CellSpec, ControlSpec, EnvironmentSpec, Horizon, PolicyKind, PolicySpec};
+
+use std::ops::Range;
+
+use rayon::prelude::*;
+
+use crate::agent::QLambda;
+use crate::control::{ExplorationControl, Fixed, RecGlobal, RecLocal};
+use crate::env::{CrawlingRobot, Environment};
+use crate::policy::{EpsilonGreedy, MaxBoltzmann, Policy, Softmax, VdbeSoftmax};
+use crate::run::{Learner, run_rng};
+
+/// Runs per chunk: the unit of parallel work and of merging.
+pub const CHUNK_RUNS: u64 = 8;
+
+/// The statistics of runs `runs` of `cell`, in an experiment seeded `seed`.
+///
+/// `on_run_done` is called after each run (from any thread), for progress.
+///
+/// ```
+/// use rec_lambda::agent::QLambdaParams;
+/// use rec_lambda::control::RecParams;
+/// use rec_lambda::experiment::*;
+/// use rec_lambda::policy::ParameterScale;
+///
+/// let cell = CellSpec {
+///     environment: EnvironmentSpec::Crawler { reward_noise_sd: 1.0 },
+///     agent: QLambdaParams::new(1.0, 0.95, 0.9)?,
+///     policy: PolicySpec::new(PolicyKind::Egreedy),
+///     control: ControlSpec::RecLocal(RecParams::defaults(ParameterScale::Linear, 1.0)),
+///     horizon: Horizon::Steps { steps: 5000 },
+///     curve_bin: 100,
+/// };
+/// let stats = run_cell(&cell, 1, 0..16, &|_| {});
+/// assert_eq!(stats.runs(), 16);
+/// assert_eq!(stats.curve.len(), 50); // 5000 steps in bins of 100
+/// assert!(stats.summary[0].mean() > 0.5); // average reward per step (random: 0)
+/// # Ok::<(), rec_lambda::ParameterError>(())
+/// ```
+pub fn run_cell(cell: &CellSpec, seed: u64, runs: Range<u64>, on_run_done: &(dyn Fn(u64) + Sync)) -> CellStats {
+    let key = cell.key();
+    let names = metric_names(cell);
+    let chunk_starts: Vec<u64> = runs.clone().step_by(CHUNK_RUNS as usize).collect();
+    let chunks: Vec<CellStats> = chunk_starts
+        .par_iter()
+        .map(|&start| {
+            let job = Job { cell, seed, key, runs: start..(start + CHUNK_RUNS).min(runs.end), on_run_done };
+            let mut stats = CellStats::new(&names, bins(cell));
+            job.run(&mut stats);
+            stats
+        })
+        .collect();
+    let mut total = CellStats::new(&names, bins(cell));
+    for chunk in &chunks {
+        total.merge(chunk);
+    }
+    total
+}
+
+/// The metrics `cell` records.
+pub fn metric_names(cell: &CellSpec) -> MetricNames {
+    match cell.horizon {
+        Horizon::Steps { .. } => MetricNames::continuing(),
+        Horizon::Episodes { .. } => MetricNames::episodic(environment_goal_names(&cell.environment)),
+    }
+}
+
+fn environment_goal_names(spec: &EnvironmentSpec) -> &'static [&'static str] {
+    match spec {
+        EnvironmentSpec::Crawler { .. } => CrawlingRobot::new(0.0).goal_names(),
+    }
+}
+
+fn bins(cell: &CellSpec) -> usize {
+    match cell.horizon {
+        Horizon::Steps { steps } => bin_count(steps, cell.curve_bin),
+        Horizon::Episodes { episodes, .. } => bin_count(episodes, cell.curve_bin),
+    }
+}
+
+/// A chunk of runs of one cell. Its methods pick the concrete environment,
+/// policy and control types, one `match` each, so that [`Job::simulate`] is
+/// compiled once per combination and its loop has no dynamic dispatch.
+struct Job<'a> {
+    cell: &'a CellSpec,
+    seed: u64,
+    key: u64,
+    runs: Range<u64>,
+    on_run_done: &'a (dyn Fn(u64) + Sync),
+}
+
+impl Job<'_> {
+    fn run(&self, stats: &mut CellStats) {
+        match self.cell.environment {
+            EnvironmentSpec::Crawler { reward_noise_sd } => self.with_env(CrawlingRobot::new(reward_noise_sd), stats),
+        }
+    }
+
+    fn with_env<E: Environment + Clone>(&self, env: E, stats: &mut CellStats) {
+        let (states, actions) = (env.num_states(), env.num_actions());
+        let temperature = self.cell.policy.boltzmann_temperature;
+        match self.cell.policy.kind {
+            PolicyKind::Egreedy => self.with_policy(env, || EpsilonGreedy::new(actions), stats),
+            PolicyKind::Softmax => self.with_policy(env, || Softmax::new(actions), stats),
+            PolicyKind::Mbe => self.with_policy(env, || MaxBoltzmann::new(actions, temperature), stats),
+            PolicyKind::VdbeSoftmax => {
+                self.with_policy(env, || VdbeSoftmax::new(states, actions, temperature), stats)
+            }
+        }
+    }
+
+    fn with_policy<E: Environment + Clone, P: Policy>(&self, env: E, policy: impl Fn() -> P, stats: &mut CellStats) {
+        let states = env.num_states();
+        let scale = self.cell.policy.kind.scale();
+        match self.cell.control {
+            ControlSpec::Fixed { value } => self.simulate(env, policy, || Fixed::new(value), stats),
+            ControlSpec::RecLocal(rec) => self.simulate(env, policy, || RecLocal::new(states, scale, rec), stats),
+            ControlSpec::RecGlobal(rec) => self.simulate(env, policy, || RecGlobal::new(scale, rec), stats),
+        }
+    }
+
+    fn simulate<E: Environment + Clone, P: Policy, C: ExplorationControl>(
+        &self,
+        env: E,
+        policy: impl Fn() -> P,
+        control: impl Fn() -> C,
+        stats: &mut CellStats,
+    ) {
+        let cell = self.cell;
+        for run in self.runs.clone() {
+            let mut rng = run_rng(self.seed, self.key, run);
+            let mut env = env.clone();
+            let agent = QLambda::new(env.num_states(), env.num_actions(), cell.agent);
+            let mut learner = Learner::new(agent, policy(), control());
+            match cell.horizon {
+                Horizon::Steps { steps } => {
+                    let mut recorder = ContinuingRecorder::new(steps, cell.curve_bin);
+                    learner.run_continuing(&mut env, steps, &mut rng, |t, r| recorder.reward(t, r, stats));
+                    recorder.finish(stats);
+                }
+                Horizon::Episodes { episodes, max_steps } => {
+                    let mut recorder = EpisodicRecorder::new(episodes, cell.curve_bin, env.goal_names().len());
+                    for i in 0..episodes {
+                        let episode = learner.run_episode(&mut env, max_steps, &mut rng);
+                        recorder.episode(i, &episode, stats);
+                    }
+                    recorder.finish(stats);
+                }
+            }
+            (self.on_run_done)(run);
+        }
+    }
+}

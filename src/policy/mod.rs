@@ -1,0 +1,76 @@
+//! Action-selection policies (Section 3), each with one exploration parameter.
+//!
+//! A [`Policy`] turns the action values `Q(s,·)` and its exploration parameter
+//! (ε, τ or φ, in *value space*) into an action. Which parameter it has and
+//! how REC searches it is its [`ParameterScale`]: ε directly, τ and φ on a log
+//! scale (θ ↦ exp θ), so REC searches their order of magnitude.
+
+mod egreedy;
+mod max_boltzmann;
+mod select;
+mod softmax;
+mod vdbe;
+
+pub use egreedy::EpsilonGreedy;
+pub use max_boltzmann::MaxBoltzmann;
+pub use softmax::Softmax;
+pub use vdbe::VdbeSoftmax;
+
+use rand::Rng;
+
+/// How a policy's parameter relates to the θ that REC draws.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ParameterScale {
+    /// The parameter is θ (ε of ε-Greedy and MBE).
+    Linear,
+    /// The parameter is exp θ (τ of Softmax, φ of VDBE-Softmax).
+    Log,
+}
+
+impl ParameterScale {
+    /// θ ↦ parameter value.
+    ///
+    /// ```
+    /// use rec_lambda::policy::ParameterScale;
+    /// assert_eq!(ParameterScale::Linear.value(0.3), 0.3);
+    /// assert_eq!(ParameterScale::Log.value(0.0), 1.0);
+    /// ```
+    pub fn value(self, theta: f64) -> f64 {
+        match self {
+            ParameterScale::Linear => theta,
+            ParameterScale::Log => theta.exp(),
+        }
+    }
+}
+
+/// An action-selection policy.
+///
+/// `parameter` is the value of the policy's exploration parameter for this
+/// step, as an [`ExplorationControl`](crate::control::ExplorationControl)
+/// chose it. Implementations draw all their randomness from `rng`.
+///
+/// ```
+/// use rec_lambda::policy::{EpsilonGreedy, Policy};
+/// let mut policy = EpsilonGreedy::new(3);
+/// let mut rng = rec_lambda::run::run_rng(1, 0, 0);
+/// // ε = 0: always the greedy action.
+/// assert_eq!(policy.select(&[0.0, 2.0, 1.0], 0, 0.0, &mut rng), 1);
+/// let mut p = [0.0; 3];
+/// policy.probabilities(&[0.0, 2.0, 1.0], 0, 0.3, &mut p);
+/// // Eq. 4: ε/|A| everywhere, plus 1 − ε on the greedy action
+/// for (p, want) in p.iter().zip([0.1, 0.8, 0.1]) { assert!((p - want).abs() < 1e-15); }
+/// ```
+pub trait Policy {
+    /// How REC's θ maps to this policy's parameter.
+    fn scale(&self) -> ParameterScale;
+
+    /// Chooses an action in `state` from its action values.
+    fn select<R: Rng + ?Sized>(&mut self, values: &[f64], state: usize, parameter: f64, rng: &mut R) -> usize;
+
+    /// Writes `π(state, a)` for every action into `out` (same length as `values`).
+    fn probabilities(&self, values: &[f64], state: usize, parameter: f64, out: &mut [f64]);
+
+    /// Called by the learner after each change `α·Δ·e` of a value of `state`.
+    /// Only VDBE-Softmax listens.
+    fn observe_value_change(&mut self, _state: usize, _value_change: f64, _parameter: f64) {}
+}

@@ -1,0 +1,45 @@
+//! Softmax / Boltzmann selection (Eq. 5).
+
+use rand::Rng;
+
+use super::{ParameterScale, Policy, select};
+
+/// Boltzmann selection over the raw values with temperature τ (Eq. 5).
+///
+/// Computed as `exp((Q − max Q)/τ)`, so no weight overflows: for any finite
+/// values and any τ > 0 the probabilities are finite and sum to 1.
+///
+/// ```
+/// use rec_lambda::policy::{Policy, Softmax};
+/// let policy = Softmax::new(2);
+/// let mut p = [0.0; 2];
+/// policy.probabilities(&[0.0, 1000.0], 0, 1.0, &mut p);
+/// assert_eq!(p, [0.0, 1.0]); // exp(−1000) underflows; no NaN
+/// ```
+#[derive(Debug, Clone)]
+pub struct Softmax {
+    weights: Vec<f64>,
+}
+
+impl Softmax {
+    /// Softmax over `num_actions` actions.
+    pub fn new(num_actions: usize) -> Self {
+        Self { weights: vec![0.0; num_actions] }
+    }
+}
+
+impl Policy for Softmax {
+    fn scale(&self) -> ParameterScale {
+        ParameterScale::Log
+    }
+
+    fn select<R: Rng + ?Sized>(&mut self, values: &[f64], _state: usize, temperature: f64, rng: &mut R) -> usize {
+        let sum = select::boltzmann_weights(values, temperature, &mut self.weights);
+        select::sample(&self.weights, sum, rng)
+    }
+
+    fn probabilities(&self, values: &[f64], _state: usize, temperature: f64, out: &mut [f64]) {
+        let sum = select::boltzmann_weights(values, temperature, out);
+        select::normalise(out, sum);
+    }
+}

@@ -1,0 +1,72 @@
+//! VDBE-Softmax: value-difference based exploration (Eq. 6-7).
+
+use rand::Rng;
+
+use super::max_boltzmann::{max_boltzmann_probabilities, select_max_boltzmann};
+use super::{ParameterScale, Policy};
+
+/// Max-Boltzmann with a per-state exploration rate ε(s) that follows the size
+/// of recent value changes: large changes (uncertain knowledge) push ε(s)
+/// towards 1, small ones towards 0. The explored parameter is the
+/// sensitivity φ (Eq. 6).
+///
+/// ```
+/// use rec_lambda::policy::{Policy, VdbeSoftmax};
+/// let mut policy = VdbeSoftmax::new(3, 4, 1.0);
+/// assert_eq!(policy.epsilon(0), 1.0); // ε(s) starts at 1
+/// policy.observe_value_change(0, 0.0, 1.0); // no change: ε moves towards 0
+/// assert_eq!(policy.epsilon(0), 0.75); // 1 + ¼·(1 − e⁰ − 1)
+/// ```
+#[derive(Debug, Clone)]
+pub struct VdbeSoftmax {
+    epsilon: Vec<f64>,
+    delta: f64,
+    temperature: f64,
+    weights: Vec<f64>,
+}
+
+impl VdbeSoftmax {
+    /// Temperature of the exploring Boltzmann actions (the paper: 1).
+    pub const DEFAULT_TEMPERATURE: f64 = 1.0;
+
+    /// VDBE-Softmax for `num_states` states and `num_actions` actions;
+    /// δ = 1/|A(s)| (Section 3.1), ε(s) = 1 everywhere.
+    pub fn new(num_states: usize, num_actions: usize, temperature: f64) -> Self {
+        Self {
+            epsilon: vec![1.0; num_states],
+            delta: 1.0 / num_actions as f64,
+            temperature,
+            weights: vec![0.0; num_actions],
+        }
+    }
+
+    /// The exploration rate ε(s).
+    pub fn epsilon(&self, state: usize) -> f64 {
+        self.epsilon[state]
+    }
+
+    /// All ε(s), by state.
+    pub fn epsilons(&self) -> &[f64] {
+        &self.epsilon
+    }
+}
+
+impl Policy for VdbeSoftmax {
+    fn scale(&self) -> ParameterScale {
+        ParameterScale::Log
+    }
+
+    fn select<R: Rng + ?Sized>(&mut self, values: &[f64], state: usize, _sensitivity: f64, rng: &mut R) -> usize {
+        select_max_boltzmann(values, self.epsilon[state], self.temperature, &mut self.weights, rng)
+    }
+
+    fn probabilities(&self, values: &[f64], state: usize, _sensitivity: f64, out: &mut [f64]) {
+        max_boltzmann_probabilities(values, self.epsilon[state], self.temperature, out);
+    }
+
+    fn observe_value_change(&mut self, state: usize, value_change: f64, sensitivity: f64) {
+        // Eq. 7: ε(s_e) ← ε(s_e) + δ·[1 − exp(−|α·Δ·e|/φ) − ε(s_e)]
+        let epsilon = &mut self.epsilon[state];
+        *epsilon += self.delta * (1.0 - (-value_change.abs() / sensitivity).exp() - *epsilon);
+    }
+}
