@@ -50,11 +50,7 @@ impl Range {
 
     /// Checks `value` of the parameter `name`.
     pub(crate) fn check(self, name: &'static str, value: f64) -> Result<f64, ParameterError> {
-        if self.contains(value) {
-            Ok(value)
-        } else {
-            Err(ParameterError { name, value, allowed: self.describe(name) })
-        }
+        if self.contains(value) { Ok(value) } else { Err(ParameterError { name, value, allowed: self.describe(name) }) }
     }
 
     fn describe(self, name: &str) -> String {

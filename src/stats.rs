@@ -80,9 +80,7 @@ impl RunningStats {
         if self.count < 2 {
             return (f64::NAN, f64::NAN);
         }
-        let t = StudentsT::new(0.0, 1.0, (self.count - 1) as f64)
-            .expect("degrees of freedom ≥ 1")
-            .inverse_cdf(0.975);
+        let t = StudentsT::new(0.0, 1.0, (self.count - 1) as f64).expect("degrees of freedom ≥ 1").inverse_cdf(0.975);
         let half = t * self.sem();
         (self.mean - half, self.mean + half)
     }

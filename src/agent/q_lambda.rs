@@ -35,14 +35,8 @@ impl QLambdaParams {
     /// # Ok::<(), rec_lambda::ParameterError>(())
     /// ```
     pub fn new(alpha: f64, gamma: f64, lambda: f64) -> Result<Self, ParameterError> {
-        Self {
-            alpha,
-            gamma,
-            lambda,
-            trace_threshold: Self::DEFAULT_TRACE_THRESHOLD,
-            zero_other_traces: false,
-        }
-        .validated()
+        Self { alpha, gamma, lambda, trace_threshold: Self::DEFAULT_TRACE_THRESHOLD, zero_other_traces: false }
+            .validated()
     }
 
     /// Checks every field against its allowed range.

@@ -85,17 +85,13 @@ impl RewardModel {
     /// assert_eq!(model.expected_reward(3 * 5 + 3, CrawlerAction::Down as usize), 23.0);
     /// ```
     pub fn measured() -> Self {
-        Self::from_csv(MEASURED_MODEL_CSV.as_bytes())
-            .expect("the embedded reward model is checked by the test suite")
+        Self::from_csv(MEASURED_MODEL_CSV.as_bytes()).expect("the embedded reward model is checked by the test suite")
     }
 
     /// Reads a model in the format of `data/crawler-reward-model.csv`:
     /// `#` comments, a header `row,col,up,down,left,right`, one row per state.
     pub fn from_csv<R: std::io::Read>(reader: R) -> Result<Self, RewardModelError> {
-        let mut csv = csv::ReaderBuilder::new()
-            .comment(Some(b'#'))
-            .trim(csv::Trim::All)
-            .from_reader(reader);
+        let mut csv = csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).from_reader(reader);
         let mut rewards = [[0.0; 4]; SIDE * SIDE];
         let mut seen = [false; SIDE * SIDE];
         for record in csv.deserialize() {

@@ -114,9 +114,7 @@ impl Job<'_> {
             PolicyKind::Egreedy => self.with_policy(env, || EpsilonGreedy::new(actions), stats),
             PolicyKind::Softmax => self.with_policy(env, || Softmax::new(actions), stats),
             PolicyKind::Mbe => self.with_policy(env, || MaxBoltzmann::new(actions, temperature), stats),
-            PolicyKind::VdbeSoftmax => {
-                self.with_policy(env, || VdbeSoftmax::new(states, actions, temperature), stats)
-            }
+            PolicyKind::VdbeSoftmax => self.with_policy(env, || VdbeSoftmax::new(states, actions, temperature), stats),
         }
     }
 

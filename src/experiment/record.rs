@@ -39,6 +39,8 @@ pub struct CellStats {
     pub summary: Vec<RunningStats>,
     /// Per bin, per curve metric.
     pub curve: Vec<Vec<RunningStats>>,
+    /// Agent steps taken by these runs.
+    pub agent_steps: u64,
 }
 
 impl CellStats {
@@ -47,6 +49,7 @@ impl CellStats {
         Self {
             summary: vec![RunningStats::default(); names.summary.len()],
             curve: vec![vec![RunningStats::default(); names.curve.len()]; bins],
+            agent_steps: 0,
         }
     }
 
@@ -58,6 +61,7 @@ impl CellStats {
     /// Adds `other`'s runs after this one's.
     pub fn merge(&mut self, other: &CellStats) {
         merge_all(&mut self.summary, &other.summary);
+        self.agent_steps += other.agent_steps;
         for (bin, other_bin) in self.curve.iter_mut().zip(&other.curve) {
             merge_all(bin, other_bin);
         }
@@ -106,6 +110,7 @@ impl ContinuingRecorder {
     /// Closes the run.
     pub fn finish(self, stats: &mut CellStats) {
         stats.summary[0].push(self.total / self.steps as f64);
+        stats.agent_steps += self.steps;
     }
 }
 
@@ -139,6 +144,7 @@ impl EpisodicRecorder {
             sums[outcome] += 1.0;
         }
         self.run_sums[self.goals + 2] += episode.length as f64;
+        stats.agent_steps += episode.length;
         let end = i + 1;
         if end % self.bin == 0 || end == self.episodes {
             let width = ((end - 1) % self.bin + 1) as f64;

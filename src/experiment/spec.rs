@@ -203,8 +203,8 @@ impl CellSpec {
     /// the same numbers in any sweep that contains it, in any position.
     pub fn key(&self) -> u64 {
         let canonical = serde_json::to_vec(self).expect("a CellSpec always serialises");
-        canonical.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &byte| {
-            (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3)
-        })
+        canonical
+            .iter()
+            .fold(0xcbf2_9ce4_8422_2325, |hash, &byte| (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3))
     }
 }

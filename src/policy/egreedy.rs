@@ -32,11 +32,7 @@ impl Policy for EpsilonGreedy {
 
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], _state: usize, epsilon: f64, rng: &mut R) -> usize {
         // A1:5-11 — explore iff ξ < ε.
-        if rng.random::<f64>() < epsilon {
-            rng.random_range(0..self.num_actions)
-        } else {
-            select::greedy(values, rng)
-        }
+        if rng.random::<f64>() < epsilon { rng.random_range(0..self.num_actions) } else { select::greedy(values, rng) }
     }
 
     fn probabilities(&self, values: &[f64], _state: usize, epsilon: f64, out: &mut [f64]) {
