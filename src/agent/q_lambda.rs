@@ -1,5 +1,7 @@
 //! Watkins' Q(λ) with replacing traces, as Algorithm 1 lines 14-31.
 
+use std::num::NonZeroUsize;
+
 use serde::{Deserialize, Serialize};
 
 use super::TraceList;
@@ -142,6 +144,9 @@ impl QLambda {
         let QLambdaParams { alpha, gamma, lambda, trace_threshold, zero_other_traces } = self.params;
         let n = self.num_actions;
         let pair = t.state * n + t.action;
+        // Non-zero, so `p / actions` cannot panic and is compiled away when
+        // `on_update` ignores the state.
+        let actions = NonZeroUsize::new(n).expect("at least one action");
 
         // A1:15 — Δ ← r + γ·max_b Q(s',b) − Q(s,a)
         let td_error = self.target(t.reward, t.next_state, t.terminal) - self.q[pair];
@@ -163,7 +168,7 @@ impl QLambda {
             self.traces.credit_and_decay(gamma * lambda, trace_threshold, |p, trace| {
                 let change = alpha * td_error * trace;
                 q[p] += change;
-                on_update(p / n, change);
+                on_update(p / actions, change);
             });
         } else {
             // A1:29-30 — exploratory action: one-step backup, traces cut.
@@ -176,7 +181,9 @@ impl QLambda {
     }
 }
 
-/// The largest of `values` (the first of equal ones; NaN never occurs here).
+/// The largest of `values`.
 pub(crate) fn max_value(values: &[f64]) -> f64 {
-    values.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+    // A plain comparison, not `f64::max`: values are never NaN, and this
+    // compiles to `maxsd` without NaN handling in the hottest loop.
+    values.iter().fold(f64::NEG_INFINITY, |best, &q| if q > best { q } else { best })
 }

@@ -273,11 +273,12 @@ impl Experiment {
         let used = RefCell::new(BTreeSet::new());
         let ordered: Vec<(&str, &Axis)> = KEYS.iter().filter_map(|k| axes.get(k.path).map(|a| (k.path, a))).collect();
         let lengths: Vec<usize> = ordered.iter().map(|(_, a)| a.values.len()).collect();
+        let swept: Vec<&str> = ordered.iter().filter(|(_, a)| a.swept).map(|(path, _)| *path).collect();
         let mut cells = Vec::new();
         for combination in sweep::product(&lengths) {
             let values: BTreeMap<&str, &Value> =
                 ordered.iter().zip(&combination).map(|((path, axis), &i)| (*path, &axis.values[i])).collect();
-            let resolved = Resolved { values: &values, used: &used };
+            let resolved = Resolved { values: &values, swept: &swept, used: &used };
             let spec = resolved.cell()?;
             let labels = columns.iter().map(|c| resolved.label(c, &spec)).collect();
             cells.push(Cell { spec, labels });
@@ -329,6 +330,8 @@ fn flatten<'a>(prefix: &str, table: &'a toml::Table, out: &mut BTreeMap<String, 
 /// keys it read, so keys that no cell reads can be reported.
 struct Resolved<'a> {
     values: &'a BTreeMap<&'a str, &'a Value>,
+    /// The swept keys, which tell one cell from another in messages.
+    swept: &'a [&'a str],
     used: &'a RefCell<BTreeSet<&'static str>>,
 }
 
@@ -417,8 +420,10 @@ impl Resolved<'_> {
     /// Turns a library range error into one that names the configuration key.
     fn locate(&self, e: ParameterError) -> ConfigError {
         let key = keys::path_of(e.name);
-        let cell = self.values.iter().map(|(k, v)| format!("{}={v}", keys::column_name(k))).collect::<Vec<_>>();
-        let allowed = format!("{} (in the cell {})", e.allowed, cell.join(", "));
+        let cell: Vec<String> =
+            self.swept.iter().map(|k| format!("{} = {}", keys::column_name(k), self.values[k])).collect();
+        let allowed =
+            if cell.is_empty() { e.allowed } else { format!("{} (in the cell {})", e.allowed, cell.join(", ")) };
         ConfigError::Invalid { key, value: e.value.to_string(), allowed }
     }
 

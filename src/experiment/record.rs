@@ -87,23 +87,27 @@ pub struct ContinuingRecorder {
     bin: u64,
     total: f64,
     bin_total: f64,
+    /// Steps until the current bin is full: a countdown, not a `%` per step.
+    bin_left: u64,
 }
 
 impl ContinuingRecorder {
     /// For a run of `steps` steps and bins of `bin` steps.
     pub fn new(steps: u64, bin: u64) -> Self {
-        Self { steps, bin, total: 0.0, bin_total: 0.0 }
+        Self { steps, bin, total: 0.0, bin_total: 0.0, bin_left: bin.min(steps) }
     }
 
     /// The reward of step `t`; closes a bin into `stats` when it is full.
     pub fn reward(&mut self, t: u64, reward: f64, stats: &mut CellStats) {
         self.total += reward;
         self.bin_total += reward;
-        let end = t + 1;
-        if end % self.bin == 0 || end == self.steps {
-            let width = (end - 1) % self.bin + 1;
+        self.bin_left -= 1;
+        if self.bin_left == 0 {
+            let start = t / self.bin * self.bin;
+            let width = t + 1 - start;
             stats.curve[(t / self.bin) as usize][0].push(self.bin_total / width as f64);
             self.bin_total = 0.0;
+            self.bin_left = self.bin.min(self.steps - (t + 1));
         }
     }
 

@@ -6,9 +6,18 @@ use rand::{Rng, RngExt};
 /// A greedy action, ties broken uniformly at random among `A*(s)` (Eq. 4).
 /// Draws a random number only when there is a tie.
 pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
-    let best = crate::agent::max_value(values);
-    let ties = values.iter().filter(|&&q| q == best).count();
-    let k = if ties == 1 { 0 } else { rng.random_range(0..ties) };
+    let (mut best, mut best_action, mut ties) = (f64::NEG_INFINITY, 0, 0);
+    for (a, &q) in values.iter().enumerate() {
+        if q > best {
+            (best, best_action, ties) = (q, a, 1);
+        } else if q == best {
+            ties += 1;
+        }
+    }
+    if ties == 1 {
+        return best_action;
+    }
+    let k = rng.random_range(0..ties);
     values.iter().enumerate().filter(|&(_, &q)| q == best).nth(k).map(|(a, _)| a).expect("k < ties")
 }
 
@@ -19,7 +28,8 @@ pub(super) fn boltzmann_weights(values: &[f64], temperature: f64, weights: &mut 
     let best = crate::agent::max_value(values);
     let mut sum = 0.0;
     for (w, &q) in weights.iter_mut().zip(values) {
-        *w = ((q - best) / temperature).exp();
+        // exp(0) = 1 exactly: the greedy actions need no call to exp.
+        *w = if q == best { 1.0 } else { ((q - best) / temperature).exp() };
         sum += *w;
     }
     sum
@@ -39,7 +49,7 @@ pub(super) fn scaled_boltzmann_weights(values: &[f64], temperature: f64, weights
     for (w, &q) in weights.iter_mut().zip(values) {
         let scaled = 2.0 * (q - worst) / range - 1.0;
         // Shifted by the scaled maximum, 1, as in `boltzmann_weights`.
-        *w = ((scaled - 1.0) / temperature).exp();
+        *w = if q == best { 1.0 } else { ((scaled - 1.0) / temperature).exp() };
         sum += *w;
     }
     sum

@@ -1,0 +1,199 @@
+//! The `rec-lambda` binary as a user runs it.
+
+use std::fs;
+use std::path::Path;
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+use tempfile::TempDir;
+
+const SMALL: &str = r#"
+name = "small"
+[environment]
+kind = "crawler"
+reward_noise_sd = 1.0
+[agent]
+gamma = 0.95
+alpha = [0.1, 1.0]
+lambda = [0.0, 0.9]
+[exploration]
+policy = ["egreedy", "vdbe-softmax"]
+control = "rec-local"
+[run]
+runs = 20
+steps = 300
+seed = 7
+"#;
+
+fn rec_lambda() -> Command {
+    Command::cargo_bin("rec-lambda").expect("the binary is built")
+}
+
+fn write_experiment(dir: &TempDir, text: &str) -> std::path::PathBuf {
+    let path = dir.path().join("experiment.toml");
+    fs::write(&path, text).expect("temp dir is writable");
+    path
+}
+
+fn read(path: &Path) -> String {
+    fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+#[test]
+fn a_small_run_writes_the_three_files_with_the_named_columns() {
+    let dir = TempDir::new().unwrap();
+    let file = write_experiment(&dir, SMALL);
+    let out = dir.path().join("out");
+    rec_lambda()
+        .args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("small: 8 cells x 20 runs"));
+
+    let summary = read(&out.join("summary.csv"));
+    let mut lines = summary.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "env,policy,control,alpha,lambda,gamma,reward_noise_sd,runs,mean,sem,ci95_low,ci95_high"
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 8, "2 α × 2 λ × 2 policies");
+    // Sweep order: policy varies slower than α, α slower than λ.
+    assert_eq!(rows[0][..5], ["crawler", "egreedy", "rec-local", "0.1", "0"]);
+    assert_eq!(rows[1][..5], ["crawler", "egreedy", "rec-local", "0.1", "0.9"]);
+    assert_eq!(rows[4][1], "vdbe-softmax");
+    for row in &rows {
+        assert_eq!(row[7], "20");
+        let [mean, sem, low, high]: [f64; 4] = std::array::from_fn(|i| row[8 + i].parse().unwrap());
+        assert!(sem > 0.0 && low < mean && mean < high, "{row:?}");
+    }
+
+    let curves = read(&out.join("curves.csv"));
+    let mut lines = curves.lines();
+    assert_eq!(lines.next().unwrap(), "env,policy,control,alpha,lambda,gamma,reward_noise_sd,bin,end,mean,sem");
+    assert_eq!(lines.count(), 8 * 3, "300 steps in bins of 100");
+    assert!(curves.contains(",0,100,") && curves.contains(",2,300,"));
+
+    let manifest: serde_json::Value = serde_json::from_str(&read(&out.join("manifest.json"))).unwrap();
+    assert_eq!(manifest["seed"], 7);
+    assert_eq!(manifest["runs"], 20);
+    assert_eq!(manifest["agent_steps"], 8 * 20 * 300);
+    assert_eq!(manifest["cells"].as_array().unwrap().len(), 8);
+    assert_eq!(manifest["cells"][0]["spec"]["agent"]["trace_threshold"], 0.001);
+    assert!(manifest["wall_time_seconds"].as_f64().unwrap() > 0.0);
+    assert!(manifest["agent_steps_per_second"].as_f64().unwrap() > 0.0);
+    assert_eq!(manifest["crate_version"], env!("CARGO_PKG_VERSION"));
+}
+
+#[test]
+fn results_are_byte_identical_for_one_and_two_threads() {
+    let dir = TempDir::new().unwrap();
+    let file = write_experiment(&dir, SMALL);
+    let outputs: Vec<_> = ["1", "2"]
+        .iter()
+        .map(|threads| {
+            let out = dir.path().join(format!("t{threads}"));
+            rec_lambda()
+                .args(["run", file.to_str().unwrap(), "--threads", threads, "--out", out.to_str().unwrap()])
+                .assert()
+                .success();
+            out
+        })
+        .collect();
+    for name in ["summary.csv", "curves.csv"] {
+        assert_eq!(read(&outputs[0].join(name)), read(&outputs[1].join(name)), "{name} differs");
+    }
+}
+
+#[test]
+fn a_cell_gives_the_same_numbers_alone_as_inside_a_sweep() {
+    let dir = TempDir::new().unwrap();
+    let file = write_experiment(&dir, SMALL);
+    let (all, one) = (dir.path().join("all"), dir.path().join("one"));
+    rec_lambda().args(["run", file.to_str().unwrap(), "--out", all.to_str().unwrap()]).assert().success();
+    rec_lambda()
+        .args(["run", file.to_str().unwrap(), "--out", one.to_str().unwrap()])
+        .args(["--set", "agent.alpha=1.0", "--set", "agent.lambda=0.9", "--set", "exploration.policy=egreedy"])
+        .assert()
+        .success();
+    let row = read(&one.join("summary.csv")).lines().nth(1).unwrap().to_string();
+    assert!(read(&all.join("summary.csv")).lines().any(|l| l == row), "{row} not in the sweep");
+}
+
+#[test]
+fn overrides_accept_lists_ranges_runs_and_seed() {
+    let dir = TempDir::new().unwrap();
+    let file = write_experiment(&dir, SMALL);
+    let out = dir.path().join("out");
+    rec_lambda()
+        .args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--runs", "3", "--seed", "9"])
+        .args(["--set", "agent.lambda={ from = 0.0, to = 1.0, step = 0.25 }", "--set", "agent.alpha=[1]"])
+        .assert()
+        .success();
+    let summary = read(&out.join("summary.csv"));
+    assert_eq!(summary.lines().count(), 1 + 5 * 2, "5 λ × 1 α × 2 policies");
+    assert!(summary.lines().skip(1).all(|l| l.split(',').nth(7) == Some("3")));
+    let manifest: serde_json::Value = serde_json::from_str(&read(&out.join("manifest.json"))).unwrap();
+    assert_eq!(manifest["seed"], 9);
+}
+
+/// Runs with a broken setting: exit code ≠ 0, a message naming `needle`, no output.
+fn assert_rejected(text: &str, extra: &[&str], needle: &str) {
+    let dir = TempDir::new().unwrap();
+    let file = write_experiment(&dir, text);
+    let out = dir.path().join("out");
+    rec_lambda()
+        .args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()])
+        .args(extra)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains(needle));
+    assert!(!out.exists(), "nothing may be written for a rejected experiment");
+}
+
+#[test]
+fn an_unknown_key_is_named() {
+    assert_rejected(&SMALL.replace("gamma = 0.95", "gamma = 0.95\ngama = 0.9"), &[], "agent.gama");
+    assert_rejected(SMALL, &["--set", "agent.lamda=0.5"], "agent.lamda");
+    assert_rejected(&format!("{SMALL}\n[output]\ndir = \"x\""), &[], "output");
+}
+
+#[test]
+fn lambda_out_of_range_is_named_with_the_allowed_range() {
+    assert_rejected(SMALL, &["--set", "agent.lambda=1.5"], "agent.lambda");
+    assert_rejected(SMALL, &["--set", "agent.lambda=1.5"], "0 ≤ lambda ≤ 1");
+    assert_rejected(SMALL, &["--set", "agent.lambda=[0.5, -0.1]"], "agent.lambda");
+}
+
+#[test]
+fn an_unknown_policy_is_named_with_the_choices() {
+    assert_rejected(SMALL, &["--set", "exploration.policy=greedy"], "exploration.policy");
+    assert_rejected(SMALL, &["--set", "exploration.policy=greedy"], "egreedy, softmax, mbe, vdbe-softmax");
+}
+
+#[test]
+fn a_missing_file_is_named() {
+    let dir = TempDir::new().unwrap();
+    let missing = dir.path().join("nope.toml");
+    rec_lambda()
+        .args(["run", missing.to_str().unwrap()])
+        .current_dir(dir.path())
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("nope.toml"));
+    assert!(!dir.path().join("results").exists());
+}
+
+#[test]
+fn other_bad_input_is_rejected_with_the_setting_named() {
+    assert_rejected(SMALL, &["--set", "run.runs=0"], "run.runs");
+    assert_rejected(SMALL, &["--set", "agent.alpha=0"], "agent.alpha");
+    assert_rejected(SMALL, &["--set", "agent.gamma=\"high\""], "agent.gamma");
+    assert_rejected(SMALL, &["--set", "exploration.control=fixed"], "exploration.value");
+    assert_rejected(SMALL, &["--set", "exploration.value=0.1"], "exploration.value");
+    assert_rejected(SMALL, &["--set", "agent.lambda={ from = 1.0, to = 0.0, step = 0.1 }"], "agent.lambda.to");
+    assert_rejected(SMALL, &["--set", "rec.sigma_min=6"], "rec.sigma_max");
+    assert_rejected(SMALL, &["--set", "run.runs=[1, 2]"], "run.runs");
+    assert_rejected(SMALL, &["--set", "lambda"], "section.key=value");
+    assert_rejected("name = \"x\"\n[agent\n", &[], "TOML");
+}
