@@ -145,6 +145,7 @@ fn describe(value: &Value) -> String {
 /// let o = Override::parse("agent.lambda=[0, 0.5, 1]")?;
 /// assert_eq!(o.key, "agent.lambda");
 /// assert_eq!(Override::parse("exploration.policy=egreedy")?.value.as_str(), Some("egreedy"));
+/// assert_eq!(Override::parse("exploration.policy=[egreedy, mbe]")?.value.as_array().unwrap().len(), 2);
 /// assert!(Override::parse("lambda").is_err());
 /// # Ok::<(), rec_lambda::config::ConfigError>(())
 /// ```
@@ -166,12 +167,19 @@ impl Override {
             return Err(bad("the key is empty; expected section.key=value"));
         }
         let raw = raw.trim();
+        let bare_word = |w: &str| !w.is_empty() && w.chars().all(|c| c.is_alphanumeric() || "-_".contains(c));
         let value = match format!("value = {raw}").parse::<toml::Table>() {
             Ok(mut table) => table.remove("value").expect("just parsed"),
-            Err(_) if !raw.is_empty() && raw.chars().all(|c| c.is_alphanumeric() || "-_".contains(c)) => {
-                Value::String(raw.into())
+            Err(_) if bare_word(raw) => Value::String(raw.into()),
+            // `[egreedy, mbe]`: a list of bare words, as a shell user types it.
+            Err(_) if raw.starts_with('[') && raw.ends_with(']') => {
+                let words: Vec<&str> = raw[1..raw.len() - 1].split(',').map(str::trim).collect();
+                if !words.iter().all(|w| bare_word(w)) {
+                    return Err(bad("the value is not TOML, nor a list of bare words"));
+                }
+                Value::Array(words.into_iter().map(|w| Value::String(w.into())).collect())
             }
-            Err(e) => return Err(bad(&format!("the value is not TOML: {}", e.message()))),
+            Err(e) => return Err(bad(&format!("the value is not TOML: {}", e.message().trim()))),
         };
         Ok(Self { key: key.into(), value })
     }

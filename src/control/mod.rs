@@ -54,6 +54,12 @@ pub trait ExplorationControl {
     fn wants_step_feedback(&self) -> bool {
         false
     }
+
+    /// The learned mean μ(s) of `state`'s parameter distribution, in θ
+    /// space, for controls that learn one per state.
+    fn learned_mean(&self, _state: usize) -> Option<f64> {
+        None
+    }
 }
 
 /// A constant parameter value, given in value space (ε, τ or φ).

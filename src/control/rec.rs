@@ -59,6 +59,10 @@ impl ExplorationControl for RecLocal {
     fn wants_step_feedback(&self) -> bool {
         true
     }
+
+    fn learned_mean(&self, state: usize) -> Option<f64> {
+        Some(self.learners[state].mu())
+    }
 }
 
 /// Global REC (Eq. 13): one stateless Gaussian, as the tasks here have a

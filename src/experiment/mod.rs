@@ -8,7 +8,7 @@
 mod record;
 mod spec;
 
-pub use record::{CellStats, ContinuingRecorder, EpisodicRecorder, MetricNames, bin_count};
+pub use record::{CellStats, ContinuingRecorder, EpisodicRecorder, MetricNames, STATE_METRICS, bin_count};
 pub use spec::{CellSpec, ControlSpec, EnvironmentSpec, Horizon, PolicyKind, PolicySpec};
 
 use std::ops::Range;
@@ -56,16 +56,17 @@ pub fn run_cell(cell: &CellSpec, seed: u64, runs: Range<u64>, on_run_done: &(dyn
         .par_iter()
         .map(|&start| {
             let job = Job { cell, seed, key, runs: start..(start + CHUNK_RUNS).min(runs.end), on_run_done };
-            let mut stats = CellStats::new(&names, bins(cell));
-            job.run(&mut stats);
-            stats
+            job.run(&names)
         })
         .collect();
-    let mut total = CellStats::new(&names, bins(cell));
-    for chunk in &chunks {
-        total.merge(chunk);
-    }
-    total
+    // In chunk order, whichever thread finished first.
+    chunks
+        .into_iter()
+        .reduce(|mut total, chunk| {
+            total.merge(&chunk);
+            total
+        })
+        .unwrap_or_else(|| CellStats::new(&names, bins(cell), 0))
 }
 
 /// The metrics `cell` records.
@@ -101,30 +102,35 @@ struct Job<'a> {
 }
 
 impl Job<'_> {
-    fn run(&self, stats: &mut CellStats) {
+    fn run(&self, names: &MetricNames) -> CellStats {
         match self.cell.environment {
-            EnvironmentSpec::Crawler { reward_noise_sd } => self.with_env(CrawlingRobot::new(reward_noise_sd), stats),
+            EnvironmentSpec::Crawler { reward_noise_sd } => self.with_env(CrawlingRobot::new(reward_noise_sd), names),
         }
     }
 
-    fn with_env<E: Environment + Clone>(&self, env: E, stats: &mut CellStats) {
+    fn with_env<E: Environment + Clone>(&self, env: E, names: &MetricNames) -> CellStats {
         let (states, actions) = (env.num_states(), env.num_actions());
         let temperature = self.cell.policy.boltzmann_temperature;
         match self.cell.policy.kind {
-            PolicyKind::Egreedy => self.with_policy(env, || EpsilonGreedy::new(actions), stats),
-            PolicyKind::Softmax => self.with_policy(env, || Softmax::new(actions), stats),
-            PolicyKind::Mbe => self.with_policy(env, || MaxBoltzmann::new(actions, temperature), stats),
-            PolicyKind::VdbeSoftmax => self.with_policy(env, || VdbeSoftmax::new(states, actions, temperature), stats),
+            PolicyKind::Egreedy => self.with_policy(env, || EpsilonGreedy::new(actions), names),
+            PolicyKind::Softmax => self.with_policy(env, || Softmax::new(actions), names),
+            PolicyKind::Mbe => self.with_policy(env, || MaxBoltzmann::new(actions, temperature), names),
+            PolicyKind::VdbeSoftmax => self.with_policy(env, || VdbeSoftmax::new(states, actions, temperature), names),
         }
     }
 
-    fn with_policy<E: Environment + Clone, P: Policy>(&self, env: E, policy: impl Fn() -> P, stats: &mut CellStats) {
+    fn with_policy<E: Environment + Clone, P: Policy>(
+        &self,
+        env: E,
+        policy: impl Fn() -> P,
+        names: &MetricNames,
+    ) -> CellStats {
         let states = env.num_states();
         let scale = self.cell.policy.kind.scale();
         match self.cell.control {
-            ControlSpec::Fixed { value } => self.simulate(env, policy, || Fixed::new(value), stats),
-            ControlSpec::RecLocal(rec) => self.simulate(env, policy, || RecLocal::new(states, scale, rec), stats),
-            ControlSpec::RecGlobal(rec) => self.simulate(env, policy, || RecGlobal::new(scale, rec), stats),
+            ControlSpec::Fixed { value } => self.simulate(env, policy, || Fixed::new(value), names),
+            ControlSpec::RecLocal(rec) => self.simulate(env, policy, || RecLocal::new(states, scale, rec), names),
+            ControlSpec::RecGlobal(rec) => self.simulate(env, policy, || RecGlobal::new(scale, rec), names),
         }
     }
 
@@ -133,9 +139,10 @@ impl Job<'_> {
         env: E,
         policy: impl Fn() -> P,
         control: impl Fn() -> C,
-        stats: &mut CellStats,
-    ) {
+        names: &MetricNames,
+    ) -> CellStats {
         let cell = self.cell;
+        let mut stats = CellStats::new(names, bins(cell), env.num_states());
         for run in self.runs.clone() {
             let mut rng = run_rng(self.seed, self.key, run);
             let mut env = env.clone();
@@ -144,19 +151,33 @@ impl Job<'_> {
             match cell.horizon {
                 Horizon::Steps { steps } => {
                     let mut recorder = ContinuingRecorder::new(steps, cell.curve_bin);
-                    learner.run_continuing(&mut env, steps, &mut rng, |t, r| recorder.reward(t, r, stats));
-                    recorder.finish(stats);
+                    learner.run_continuing(&mut env, steps, &mut rng, |t, r| recorder.reward(t, r, &mut stats));
+                    recorder.finish(&mut stats);
                 }
                 Horizon::Episodes { episodes, max_steps } => {
                     let mut recorder = EpisodicRecorder::new(episodes, cell.curve_bin, env.goal_names().len());
                     for i in 0..episodes {
                         let episode = learner.run_episode(&mut env, max_steps, &mut rng);
-                        recorder.episode(i, &episode, stats);
+                        recorder.episode(i, &episode, &mut stats);
                     }
-                    recorder.finish(stats);
+                    recorder.finish(&mut stats);
                 }
             }
+            record_states(&learner, &mut stats);
             (self.on_run_done)(run);
+        }
+        stats
+    }
+}
+
+/// Adds the end-of-run per-state values of `learner` (see [`STATE_METRICS`]).
+fn record_states<P: Policy, C: ExplorationControl>(learner: &Learner<P, C>, stats: &mut CellStats) {
+    for (state, metrics) in stats.states.iter_mut().enumerate() {
+        if let Some(mu) = learner.control.learned_mean(state) {
+            metrics[0].push(mu);
+        }
+        if let Some(epsilon) = learner.policy.exploration_rate(state) {
+            metrics[1].push(epsilon);
         }
     }
 }

@@ -11,12 +11,19 @@ pub struct MetricNames {
     pub summary: Vec<String>,
     /// Curve metrics: one value per run and bin. The first is `mean`.
     pub curve: Vec<String>,
+    /// Per-state metrics at the end of a run: [`STATE_METRICS`].
+    pub state: Vec<String>,
 }
+
+/// What is recorded per state at the end of each run: REC-local's learned
+/// mean μ(s) (θ space) and VDBE-Softmax's ε(s). A cell records those its
+/// control and policy have.
+pub const STATE_METRICS: [&str; 2] = ["mu", "epsilon"];
 
 impl MetricNames {
     /// A continuing task: `mean` is the average reward per step.
     pub fn continuing() -> Self {
-        Self { summary: vec!["mean".into()], curve: vec!["mean".into()] }
+        Self { summary: vec!["mean".into()], curve: vec!["mean".into()], state: state_metrics() }
     }
 
     /// An episodic task with the given goals: `mean` is the mean return per
@@ -28,8 +35,12 @@ impl MetricNames {
         curve.push("timeout_rate".into());
         let mut summary = curve.clone();
         summary.push("mean_episode_length".into());
-        Self { summary, curve }
+        Self { summary, curve, state: state_metrics() }
     }
+}
+
+fn state_metrics() -> Vec<String> {
+    STATE_METRICS.map(String::from).to_vec()
 }
 
 /// Summary and curve statistics over a set of runs.
@@ -39,14 +50,17 @@ pub struct CellStats {
     pub summary: Vec<RunningStats>,
     /// Per bin, per curve metric.
     pub curve: Vec<Vec<RunningStats>>,
+    /// Per state, per state metric, at the end of the runs.
+    pub states: Vec<Vec<RunningStats>>,
     /// Agent steps taken by these runs.
     pub agent_steps: u64,
 }
 
 impl CellStats {
-    /// Empty statistics for `names` and `bins` curve bins.
-    pub fn new(names: &MetricNames, bins: usize) -> Self {
+    /// Empty statistics for `names`, `bins` curve bins and `states` states.
+    pub fn new(names: &MetricNames, bins: usize, states: usize) -> Self {
         Self {
+            states: vec![vec![RunningStats::default(); names.state.len()]; states],
             summary: vec![RunningStats::default(); names.summary.len()],
             curve: vec![vec![RunningStats::default(); names.curve.len()]; bins],
             agent_steps: 0,
@@ -62,8 +76,8 @@ impl CellStats {
     pub fn merge(&mut self, other: &CellStats) {
         merge_all(&mut self.summary, &other.summary);
         self.agent_steps += other.agent_steps;
-        for (bin, other_bin) in self.curve.iter_mut().zip(&other.curve) {
-            merge_all(bin, other_bin);
+        for (mine, theirs) in self.curve.iter_mut().zip(&other.curve).chain(self.states.iter_mut().zip(&other.states)) {
+            merge_all(mine, theirs);
         }
     }
 }

@@ -1,4 +1,4 @@
-//! Result files: `summary.csv`, `curves.csv` and `manifest.json`.
+//! Result files: `summary.csv`, `curves.csv`, `states.csv` and `manifest.json`.
 //!
 //! Numbers are written with Rust's shortest round-trip formatting, so reading
 //! a file back gives the same `f64` bits. Each file is written to a temporary
@@ -63,8 +63,9 @@ pub fn curves_header(columns: &[String], names: &MetricNames) -> Vec<String> {
     header
 }
 
-/// Writes the three result files of `experiment` into `dir` (created if
-/// needed). `stats[i]` belongs to `experiment.cells[i]`.
+/// Writes the result files of `experiment` into `dir` (created if needed):
+/// `summary.csv`, `curves.csv`, `states.csv` and `manifest.json`.
+/// `stats[i]` belongs to `experiment.cells[i]`.
 pub fn write_results(
     dir: &Path,
     experiment: &Experiment,
@@ -75,6 +76,7 @@ pub fn write_results(
     fs::create_dir_all(dir).map_err(|source| OutputError { path: dir.into(), source })?;
     write_atomically(&dir.join("summary.csv"), &summary_csv(experiment, names, stats))?;
     write_atomically(&dir.join("curves.csv"), &curves_csv(experiment, names, stats))?;
+    write_atomically(&dir.join("states.csv"), &states_csv(experiment, names, stats))?;
     write_atomically(&dir.join("manifest.json"), &manifest_json(experiment, names, info))
 }
 
@@ -105,6 +107,32 @@ fn curves_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats])
             let mut row = cell.labels.clone();
             row.extend([bin.to_string(), end.to_string()]);
             row.extend(metrics.iter().flat_map(mean_sem));
+            write_row(&mut csv, row);
+        }
+    }
+    csv.into_inner().expect("writing to memory cannot fail")
+}
+
+/// Per-state values at the end of the runs, for cells that learn any; a
+/// metric a cell does not have is left empty.
+fn states_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]) -> Vec<u8> {
+    let mut csv = csv::Writer::from_writer(Vec::new());
+    let mut header = experiment.columns.clone();
+    header.push("state".into());
+    for name in &names.state {
+        header.extend([name.clone(), format!("{name}_sem")]);
+    }
+    write_row(&mut csv, header);
+    for (cell, stats) in experiment.cells.iter().zip(stats) {
+        for (state, metrics) in stats.states.iter().enumerate() {
+            if metrics.iter().all(|m| m.count() == 0) {
+                continue;
+            }
+            let mut row = cell.labels.clone();
+            row.push(state.to_string());
+            for m in metrics {
+                row.extend(if m.count() == 0 { [String::new(), String::new()] } else { mean_sem(m) });
+            }
             write_row(&mut csv, row);
         }
     }

@@ -73,4 +73,10 @@ pub trait Policy {
     /// Called by the learner after each change `α·Δ·e` of a value of `state`.
     /// Only VDBE-Softmax listens.
     fn observe_value_change(&mut self, _state: usize, _value_change: f64, _parameter: f64) {}
+
+    /// The policy's own exploration rate in `state`, for policies that keep
+    /// one per state (VDBE-Softmax's ε(s)).
+    fn exploration_rate(&self, _state: usize) -> Option<f64> {
+        None
+    }
 }

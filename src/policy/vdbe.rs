@@ -64,6 +64,10 @@ impl Policy for VdbeSoftmax {
         max_boltzmann_probabilities(values, self.epsilon[state], self.temperature, out);
     }
 
+    fn exploration_rate(&self, state: usize) -> Option<f64> {
+        Some(self.epsilon[state])
+    }
+
     fn observe_value_change(&mut self, state: usize, value_change: f64, sensitivity: f64) {
         // Eq. 7: ε(s_e) ← ε(s_e) + δ·[1 − exp(−|α·Δ·e|/φ) − ε(s_e)]
         let epsilon = &mut self.epsilon[state];
