@@ -38,8 +38,11 @@ pub(super) fn boltzmann_weights(values: &[f64], temperature: f64, weights: &mut 
 /// Boltzmann weights over the values scaled to [−1, 1]:
 /// `2·(Q − min)/(max − min) − 1`, all equal when `max == min` (SPEC §2).
 pub(super) fn scaled_boltzmann_weights(values: &[f64], temperature: f64, weights: &mut [f64]) -> f64 {
-    let best = crate::agent::max_value(values);
-    let worst = values.iter().copied().fold(f64::INFINITY, f64::min);
+    // Halved before subtracting, so max − min cannot overflow for finite
+    // values; halving is exact (but for subnormals), so the ratio has the
+    // same bits as the unhalved formula whenever that one is finite.
+    let best = crate::agent::max_value(values) / 2.0;
+    let worst = values.iter().copied().fold(f64::INFINITY, f64::min) / 2.0;
     let range = best - worst;
     if range == 0.0 {
         weights.fill(1.0);
@@ -47,9 +50,14 @@ pub(super) fn scaled_boltzmann_weights(values: &[f64], temperature: f64, weights
     }
     let mut sum = 0.0;
     for (w, &q) in weights.iter_mut().zip(values) {
-        let scaled = 2.0 * (q - worst) / range - 1.0;
+        let half = q / 2.0;
         // Shifted by the scaled maximum, 1, as in `boltzmann_weights`.
-        *w = if q == best { 1.0 } else { ((scaled - 1.0) / temperature).exp() };
+        *w = if half == best {
+            1.0
+        } else {
+            let scaled = 2.0 * (half - worst) / range - 1.0;
+            ((scaled - 1.0) / temperature).exp()
+        };
         sum += *w;
     }
     sum
