@@ -22,6 +22,7 @@
 //! | [`stats`] | mean, standard error and 95% interval over runs |
 //! | [`config`] | experiment files (TOML) and their sweep axes, into cells |
 //! | [`output`] | `summary.csv`, `curves.csv`, `manifest.json` |
+//! | [`report`] | results files read back; figures |
 //!
 //! The algorithmic core (`env` to `experiment`) knows nothing about files;
 //! `config` and `output` are the front-end layer the `rec-lambda` binary uses.
@@ -61,6 +62,7 @@ mod error;
 pub mod experiment;
 pub mod output;
 pub mod policy;
+pub mod report;
 pub mod run;
 pub mod stats;
 

@@ -26,6 +26,8 @@ struct Cli {
 enum Command {
     /// Run every cell of an experiment file and write summary.csv, curves.csv and manifest.json.
     Run(RunArgs),
+    /// Print every setting an experiment file may contain, as a Markdown table.
+    Keys,
 }
 
 #[derive(Args)]
@@ -52,6 +54,10 @@ struct RunArgs {
 fn main() -> std::process::ExitCode {
     match Cli::parse().command {
         Command::Run(args) => report(run(&args)),
+        Command::Keys => {
+            print!("{}", rec_lambda::config::reference_markdown());
+            std::process::ExitCode::SUCCESS
+        }
     }
 }
 

@@ -230,3 +230,13 @@ pub(super) fn label(value: &Value) -> String {
         other => other.to_string(),
     }
 }
+
+/// The configuration reference as a Markdown table (`rec-lambda keys`).
+pub fn reference_markdown() -> String {
+    let mut text = String::from("| key | type | sweepable | default | meaning |\n|---|---|---|---|---|\n");
+    for k in KEYS {
+        let sweep = if k.sweepable { "yes" } else { "no" };
+        text += &format!("| `{}` | {} | {sweep} | {} | {} |\n", k.path, k.kind.describe(), k.default, k.doc);
+    }
+    text
+}

@@ -35,7 +35,7 @@
 mod keys;
 mod sweep;
 
-pub use keys::{KEYS, Key, Kind};
+pub use keys::{KEYS, Key, Kind, reference_markdown};
 pub use sweep::Axis;
 
 use std::cell::RefCell;
