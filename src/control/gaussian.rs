@@ -65,7 +65,7 @@ impl GaussianReinforce {
     /// Eq. 8: θ ~ bound[N(μ, σ)], clipped into `[theta_min, theta_max]`.
     pub fn draw<R: Rng + ?Sized>(&self, rng: &mut R) -> f64 {
         let z: f64 = StandardNormal.sample(rng);
-        (self.mu + self.sigma * z).clamp(self.bounds.theta_min, self.bounds.theta_max)
+        bound(self.mu + self.sigma * z, self.bounds.theta_min, self.bounds.theta_max)
     }
 
     /// Learns from the performance `rho` that the drawn `theta` earned.
@@ -80,11 +80,27 @@ impl GaussianReinforce {
         let advantage = rho - self.baseline;
         let deviation = theta - mu;
         // Eq. 9 / A1:34
-        self.mu = (mu + self.step_size * advantage * deviation).clamp(theta_min, theta_max);
+        self.mu = bound(mu + self.step_size * advantage * deviation, theta_min, theta_max);
         // Eq. 10 / A1:35
-        self.sigma = (sigma + self.step_size * advantage * (deviation * deviation - sigma * sigma) / sigma)
-            .clamp(sigma_min, sigma_max);
+        self.sigma = bound(
+            sigma + self.step_size * advantage * (deviation * deviation - sigma * sigma) / sigma,
+            sigma_min,
+            sigma_max,
+        );
         // Eq. 12 / A1:36
         self.baseline += self.step_size * advantage;
+    }
+}
+
+/// The paper's bound[·]: `x` clipped into `[low, high]`. Unlike
+/// `f64::clamp` it does not re-check `low ≤ high` on every step (settings are
+/// validated once); like it, it lets a NaN through, to be detected, not hidden.
+fn bound(x: f64, low: f64, high: f64) -> f64 {
+    if x < low {
+        low
+    } else if x > high {
+        high
+    } else {
+        x
     }
 }
