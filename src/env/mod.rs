@@ -7,8 +7,15 @@
 //! passed in on every call, so a run is reproducible from its seed alone.
 
 mod crawler;
+mod encoder;
+mod mountain_car;
 
-pub use crawler::{CrawlingRobot, CrawlerAction, RewardModel, RewardModelError};
+pub use crawler::{CrawlerAction, CrawlingRobot, RewardModel, RewardModelError};
+pub use encoder::{GridEncoder, GridError, StateEncoder, Tabular};
+pub use mountain_car::{
+    ContinuousEnvironment, MOUNTAIN_CAR_BINS, MountainCar, ObservationError, StepOutcome, TwoGoalMountainCar,
+    TwoGoalSettings, TwoGoalSettingsError,
+};
 
 use rand::Rng;
 
