@@ -21,12 +21,16 @@ pub enum Kind {
     Count,
     /// `true` or `false`.
     Bool,
+    /// A list of this many non-negative integers.
+    Counts(usize),
+    /// A non-empty list of finite numbers.
+    Floats,
 }
 
 impl Kind {
     /// Whether the setting's own value is a list (so only a list of lists sweeps).
     pub(super) fn is_list(self) -> bool {
-        false
+        matches!(self, Kind::Counts(_) | Kind::Floats)
     }
 
     fn describe(self) -> String {
@@ -36,6 +40,8 @@ impl Kind {
             Kind::Float => "a number".into(),
             Kind::Count => "a non-negative integer".into(),
             Kind::Bool => "true or false".into(),
+            Kind::Counts(n) => format!("a list of {n} integers ≥ 1"),
+            Kind::Floats => "a non-empty list of numbers".into(),
         }
     }
 
@@ -59,6 +65,19 @@ impl Kind {
             (Kind::Count, Value::Integer(i)) => {
                 if *i < 0 {
                     return Err(ConfigError::invalid(key, &i.to_string(), "an integer ≥ 0"));
+                }
+                true
+            }
+            (Kind::Counts(n), Value::Array(items)) => {
+                if items.len() != n || !items.iter().all(|v| v.as_integer().is_some_and(|i| i >= 1)) {
+                    return Err(ConfigError::invalid(key, &value.to_string(), &self.describe()));
+                }
+                true
+            }
+            (Kind::Floats, Value::Array(items)) => {
+                let finite = |v: &Value| Kind::Float.check(key, v).is_ok();
+                if items.is_empty() || !items.iter().all(finite) {
+                    return Err(ConfigError::invalid(key, &value.to_string(), &self.describe()));
                 }
                 true
             }
@@ -89,13 +108,99 @@ const fn key(path: &'static str, kind: Kind, sweepable: bool, default: &'static 
 
 const POLICIES: &[&str] = &["egreedy", "softmax", "mbe", "vdbe-softmax"];
 const CONTROLS: &[&str] = &["fixed", "rec-local", "rec-global"];
-const ENVIRONMENTS: &[&str] = &["crawler"];
+const ENVIRONMENTS: &[&str] = &["crawler", "mountain-car", "two-goal-mountain-car"];
+
+/// The two-goal mountain car's settings, by their keys in `[environment]`
+/// (the field names of [`TwoGoalSettings`](crate::env::TwoGoalSettings)).
+pub(super) const TWO_GOAL_KEYS: &[&str] = &[
+    "environment.step_reward",
+    "environment.left_goal_reward",
+    "environment.right_goal_reward",
+    "environment.start_position",
+    "environment.start_velocity",
+    "environment.accelerations",
+    "environment.force",
+    "environment.gravity",
+    "environment.max_speed",
+    "environment.min_position",
+    "environment.max_position",
+    "environment.left_goal_position",
+    "environment.right_goal_position",
+];
 
 /// Every setting, in sweep order (earlier keys vary slower).
 pub const KEYS: &[Key] = &[
     key("name", Kind::Text, false, "required", "Experiment name; the default output directory is results/<name>/."),
     key("environment.kind", Kind::Choice(ENVIRONMENTS), true, "required", "The task."),
     key("environment.reward_noise_sd", Kind::Float, true, "1.0 (paper)", "crawler: s.d. of the Gaussian reward noise."),
+    key(
+        "environment.bins",
+        Kind::Counts(2),
+        true,
+        "[20, 20] (ours)",
+        "Mountain cars: grid bins of position and velocity (the tabular state).",
+    ),
+    key("environment.step_reward", Kind::Float, true, "-1 (ours)", "two-goal-mountain-car: reward of every step."),
+    key(
+        "environment.left_goal_reward",
+        Kind::Float,
+        true,
+        "50 (ours)",
+        "two-goal-mountain-car: added on reaching the left goal.",
+    ),
+    key(
+        "environment.right_goal_reward",
+        Kind::Float,
+        true,
+        "100 (ours)",
+        "two-goal-mountain-car: added on reaching the right goal.",
+    ),
+    key(
+        "environment.start_position",
+        Kind::Float,
+        true,
+        "-0.5 (ours)",
+        "two-goal-mountain-car: the single start position.",
+    ),
+    key("environment.start_velocity", Kind::Float, true, "0 (ours)", "two-goal-mountain-car: the start velocity."),
+    key(
+        "environment.accelerations",
+        Kind::Floats,
+        true,
+        "[-1, -0.5, 0, 0.5, 1] (ours)",
+        "two-goal-mountain-car: action i pushes with accelerations[i] × force.",
+    ),
+    key("environment.force", Kind::Float, true, "0.001 (Gymnasium)", "two-goal-mountain-car: push of multiplier 1."),
+    key(
+        "environment.gravity",
+        Kind::Float,
+        true,
+        "0.0025 (Gymnasium)",
+        "two-goal-mountain-car: the slope pulls with −cos(3x)·gravity.",
+    ),
+    key("environment.max_speed", Kind::Float, true, "0.07 (Gymnasium)", "two-goal-mountain-car: speed limit."),
+    key("environment.min_position", Kind::Float, true, "-1.2 (Gymnasium)", "two-goal-mountain-car: the left wall."),
+    key(
+        "environment.max_position",
+        Kind::Float,
+        true,
+        "0.6 (Gymnasium)",
+        "two-goal-mountain-car: right end of the track.",
+    ),
+    key(
+        "environment.left_goal_position",
+        Kind::Float,
+        true,
+        "-1.2 (ours)",
+        "two-goal-mountain-car: the left goal is x ≤ this.",
+    ),
+    key(
+        "environment.right_goal_position",
+        Kind::Float,
+        true,
+        "0.5 (Gymnasium's flag)",
+        "two-goal-mountain-car: the right goal is x ≥ this.",
+    ),
     key("exploration.policy", Kind::Choice(POLICIES), true, "required", "Action-selection policy (SPEC §2)."),
     key(
         "exploration.control",
@@ -145,6 +250,14 @@ pub const KEYS: &[Key] = &[
         "Experiment seed; a run's stream depends on it, the cell's settings and the run index only.",
     ),
     key("run.steps", Kind::Count, false, "required for crawler", "Steps per run of a continuing task."),
+    key("run.episodes", Kind::Count, false, "required for mountain cars", "Episodes per run of an episodic task."),
+    key(
+        "run.max_episode_steps",
+        Kind::Count,
+        false,
+        "200 (mountain-car, Gymnasium) / 1000 (two-goal, ours)",
+        "Step limit of an episode: a truncation, which still bootstraps.",
+    ),
     key("run.curve_bin", Kind::Count, false, "100 steps / 1 episode", "Learning-curve bin width."),
 ];
 
@@ -196,6 +309,8 @@ pub(super) fn unused_reason(path: &str) -> String {
         "exploration.value" => "it is read only with control = \"fixed\"".into(),
         p if p.starts_with("rec.") => "it is read only with control = \"rec-local\" or \"rec-global\"".into(),
         "exploration.boltzmann_temperature" => "it is read only by policy = \"mbe\" or \"vdbe-softmax\"".into(),
+        "run.steps" => "only the continuing crawler runs for steps; episodic tasks use run.episodes".into(),
+        "run.episodes" | "run.max_episode_steps" => "only episodic tasks (the mountain cars) have episodes".into(),
         _ => "the environment kind does not have this setting".into(),
     }
 }

@@ -46,6 +46,7 @@ use toml::Value;
 use crate::ParameterError;
 use crate::agent::QLambdaParams;
 use crate::control::RecParams;
+use crate::env::{MOUNTAIN_CAR_BINS, TwoGoalSettings};
 use crate::experiment::{
     CellSpec, ControlSpec, EnvironmentSpec, Horizon, MetricNames, PolicyKind, PolicySpec, metric_names,
 };
@@ -381,7 +382,8 @@ impl Resolved<'_> {
             "crawler" => {
                 EnvironmentSpec::Crawler { reward_noise_sd: self.float_or("environment.reward_noise_sd", 1.0) }
             }
-            other => unreachable!("kind {other} passed the choice check"),
+            "mountain-car" => EnvironmentSpec::MountainCar { bins: self.bins() },
+            _ => EnvironmentSpec::TwoGoalMountainCar { bins: self.bins(), settings: self.two_goal_settings()? },
         };
         let alpha = self.float("agent.alpha")?;
         let agent = QLambdaParams {
@@ -402,8 +404,12 @@ impl Resolved<'_> {
             "rec-local" => ControlSpec::RecLocal(self.rec(kind, alpha)),
             _ => ControlSpec::RecGlobal(self.rec(kind, alpha)),
         };
-        let horizon = match environment {
-            EnvironmentSpec::Crawler { .. } => Horizon::Steps { steps: self.count_or("run.steps", None)? },
+        let horizon = match environment.default_max_episode_steps() {
+            None => Horizon::Steps { steps: self.count_or("run.steps", None)? },
+            limit => Horizon::Episodes {
+                episodes: self.count_or("run.episodes", None)?,
+                max_steps: self.count_or("run.max_episode_steps", limit)?,
+            },
         };
         let default_bin = match horizon {
             Horizon::Steps { .. } => 100,
@@ -411,6 +417,30 @@ impl Resolved<'_> {
         };
         let curve_bin = self.count_or("run.curve_bin", Some(default_bin))?;
         CellSpec { environment, agent, policy, control, horizon, curve_bin }.validated().map_err(|e| self.locate(e))
+    }
+
+    fn bins(&self) -> [usize; 2] {
+        self.get("environment.bins").map_or(MOUNTAIN_CAR_BINS, |v| {
+            let bins = v.as_array().expect("checked as a list of 2");
+            [0, 1].map(|i| bins[i].as_integer().expect("checked as integers") as usize)
+        })
+    }
+
+    /// The two-goal settings: the defaults, with every key the cell sets.
+    fn two_goal_settings(&self) -> Result<TwoGoalSettings, ConfigError> {
+        let mut table = toml::Table::new();
+        for &path in keys::TWO_GOAL_KEYS {
+            if let Some(value) = self.get(path) {
+                let value = match value {
+                    // Integers are numbers here, as everywhere in the file.
+                    Value::Integer(i) => Value::Float(*i as f64),
+                    Value::Array(items) => Value::Array(items.iter().map(|v| Value::Float(keys::as_f64(v))).collect()),
+                    other => other.clone(),
+                };
+                table.insert(keys::column_name(path).into(), value);
+            }
+        }
+        Value::Table(table).try_into().map_err(|e: toml::de::Error| ConfigError::Parse(e.to_string()))
     }
 
     fn rec(&self, kind: PolicyKind, alpha: f64) -> RecParams {

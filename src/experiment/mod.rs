@@ -17,7 +17,7 @@ use rayon::prelude::*;
 
 use crate::agent::QLambda;
 use crate::control::{ExplorationControl, Fixed, RecGlobal, RecLocal};
-use crate::env::{CrawlingRobot, Environment};
+use crate::env::{ContinuousEnvironment, CrawlingRobot, Environment, MountainCar, Tabular, TwoGoalMountainCar};
 use crate::policy::{EpsilonGreedy, MaxBoltzmann, Policy, Softmax, VdbeSoftmax};
 use crate::run::{Learner, run_rng};
 
@@ -80,6 +80,8 @@ pub fn metric_names(cell: &CellSpec) -> MetricNames {
 fn environment_goal_names(spec: &EnvironmentSpec) -> &'static [&'static str] {
     match spec {
         EnvironmentSpec::Crawler { .. } => CrawlingRobot::new(0.0).goal_names(),
+        EnvironmentSpec::MountainCar { .. } => MountainCar::new().goal_names(),
+        EnvironmentSpec::TwoGoalMountainCar { .. } => &TwoGoalMountainCar::GOAL_NAMES,
     }
 }
 
@@ -105,6 +107,13 @@ impl Job<'_> {
     fn run(&self, names: &MetricNames) -> CellStats {
         match self.cell.environment {
             EnvironmentSpec::Crawler { reward_noise_sd } => self.with_env(CrawlingRobot::new(reward_noise_sd), names),
+            EnvironmentSpec::MountainCar { bins } => {
+                self.with_env(Tabular::grid(MountainCar::new(), &bins).expect("bins are validated"), names)
+            }
+            EnvironmentSpec::TwoGoalMountainCar { bins, ref settings } => {
+                let car = TwoGoalMountainCar::new(settings.clone()).expect("settings are validated");
+                self.with_env(Tabular::grid(car, &bins).expect("bins are validated"), names)
+            }
         }
     }
 

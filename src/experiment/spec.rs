@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::agent::QLambdaParams;
 use crate::control::RecParams;
+use crate::env::{MountainCar, TwoGoalMountainCar, TwoGoalSettings, TwoGoalSettingsError};
 use crate::error::{ParameterError, Range};
 use crate::policy::{MaxBoltzmann, ParameterScale};
 
@@ -16,6 +17,18 @@ pub enum EnvironmentSpec {
         /// Standard deviation of the Gaussian reward noise (the paper: 1).
         reward_noise_sd: f64,
     },
+    /// Gymnasium's MountainCar-v0 on a position × velocity grid.
+    MountainCar {
+        /// Grid bins of position and velocity (default 20 × 20, ours).
+        bins: [usize; 2],
+    },
+    /// The two-goal mountain car (SPEC §4, our reconstruction) on a grid.
+    TwoGoalMountainCar {
+        /// Grid bins of position and velocity (default 20 × 20, ours).
+        bins: [usize; 2],
+        /// The task's numbers.
+        settings: TwoGoalSettings,
+    },
 }
 
 impl EnvironmentSpec {
@@ -23,6 +36,19 @@ impl EnvironmentSpec {
     pub fn kind(&self) -> &'static str {
         match self {
             EnvironmentSpec::Crawler { .. } => "crawler",
+            EnvironmentSpec::MountainCar { .. } => "mountain-car",
+            EnvironmentSpec::TwoGoalMountainCar { .. } => "two-goal-mountain-car",
+        }
+    }
+
+    /// The episode step limit of the task when the experiment sets none:
+    /// 200 for the classic car (Gymnasium), 1000 for two goals (ours);
+    /// `None` for the continuing robot.
+    pub fn default_max_episode_steps(&self) -> Option<u64> {
+        match self {
+            EnvironmentSpec::Crawler { .. } => None,
+            EnvironmentSpec::MountainCar { .. } => Some(MountainCar::DEFAULT_MAX_STEPS),
+            EnvironmentSpec::TwoGoalMountainCar { .. } => Some(TwoGoalMountainCar::DEFAULT_MAX_STEPS),
         }
     }
 
@@ -32,9 +58,30 @@ impl EnvironmentSpec {
             EnvironmentSpec::Crawler { reward_noise_sd } => {
                 Range::NonNegative.check("reward_noise_sd", *reward_noise_sd)?;
             }
+            EnvironmentSpec::MountainCar { bins } => check_bins(bins)?,
+            EnvironmentSpec::TwoGoalMountainCar { bins, settings } => {
+                check_bins(bins)?;
+                settings.validate().map_err(|e| match e {
+                    TwoGoalSettingsError::Parameter(p) => p,
+                    TwoGoalSettingsError::NoActions => ParameterError {
+                        name: "accelerations",
+                        value: 0.0,
+                        allowed: "at least one acceleration".into(),
+                    },
+                })?;
+            }
         }
         Ok(self)
     }
+}
+
+fn check_bins(bins: &[usize; 2]) -> Result<(), ParameterError> {
+    for &b in bins {
+        if b == 0 {
+            return Err(ParameterError { name: "bins", value: 0.0, allowed: "at least 1 bin per dimension".into() });
+        }
+    }
+    Ok(())
 }
 
 /// The four policies of Section 3.

@@ -1,0 +1,4 @@
+//! The subcommands of the `rec-lambda` binary, one module each.
+
+pub mod run;
+pub mod trace;
