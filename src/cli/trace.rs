@@ -72,7 +72,7 @@ fn trace_task<E: ContinuousEnvironment>(mut env: E, default_limit: u64, args: &T
     csv.write_record(["t", "position", "velocity", "action", "reward", "terminal"])?;
     let observation = |env: &E| env.observation().iter().map(f64::to_string).collect::<Vec<_>>();
     let start = observation(&env);
-    csv.write_record([&"0".to_string(), &start[0], &start[1], "", "", "false"])?;
+    csv.write_record(["0", &start[0], &start[1], "", "", "false"])?;
     for t in 1..=limit {
         let action = match (&args.actions, &policy) {
             (Some(actions), _) => match actions.get(t as usize - 1) {
