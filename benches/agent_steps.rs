@@ -1,11 +1,13 @@
-//! Agent steps per second on the crawling robot: each policy under REC-local,
-//! λ = 0.9, one thread. Run with `cargo bench --bench agent_steps`.
+//! Agent steps per second, one thread: the crawling robot (each policy under
+//! REC-local, λ = 0.9) and the two-goal mountain car (each policy under
+//! REC-global, λ = 0.9). Run with `cargo bench --bench agent_steps`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
 
 use rec_lambda::agent::QLambdaParams;
 use rec_lambda::control::RecParams;
+use rec_lambda::env::{MOUNTAIN_CAR_BINS, TwoGoalSettings};
 use rec_lambda::experiment::{CellSpec, ControlSpec, EnvironmentSpec, Horizon, PolicyKind, PolicySpec, run_cell};
 
 const STEPS: u64 = 100_000;
@@ -21,13 +23,31 @@ fn crawler(kind: PolicyKind) -> CellSpec {
     }
 }
 
-fn agent_steps(c: &mut Criterion) {
+fn two_goal_car(kind: PolicyKind) -> CellSpec {
+    CellSpec {
+        environment: EnvironmentSpec::TwoGoalMountainCar {
+            bins: MOUNTAIN_CAR_BINS,
+            settings: TwoGoalSettings::default(),
+        },
+        agent: QLambdaParams::new(0.5, 1.0, 0.9).expect("valid parameters"),
+        policy: PolicySpec::new(kind),
+        control: ControlSpec::RecGlobal(RecParams::defaults(kind.scale(), 0.5)),
+        horizon: Horizon::Episodes { episodes: 100, max_steps: 1000 },
+        curve_bin: 1,
+    }
+}
+
+/// Benchmarks one run of `cell` per iteration; throughput counts the agent
+/// steps the runs actually took (episodes end early at a goal).
+fn bench_cells(c: &mut Criterion, group_name: &str, cell: fn(PolicyKind) -> CellSpec) {
     // One thread: the figure is per core.
     let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a thread pool");
-    let mut group = c.benchmark_group("crawler_rec_local_lambda_0.9");
-    group.throughput(Throughput::Elements(STEPS));
+    let mut group = c.benchmark_group(group_name);
     for kind in PolicyKind::ALL {
-        let cell = crawler(kind);
+        let cell = cell(kind);
+        // Steps of a typical run, measured on runs the benchmark does not time.
+        let steps = pool.install(|| run_cell(&cell, 2, 0..8, &|_| {})).agent_steps / 8;
+        group.throughput(Throughput::Elements(steps));
         let mut run = 0;
         group.bench_function(kind.name(), |b| {
             b.iter(|| {
@@ -37,6 +57,11 @@ fn agent_steps(c: &mut Criterion) {
         });
     }
     group.finish();
+}
+
+fn agent_steps(c: &mut Criterion) {
+    bench_cells(c, "crawler_rec_local_lambda_0.9", crawler);
+    bench_cells(c, "two_goal_car_rec_global_lambda_0.9", two_goal_car);
 }
 
 criterion_group!(benches, agent_steps);
