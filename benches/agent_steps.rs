@@ -46,7 +46,7 @@ fn bench_cells(c: &mut Criterion, group_name: &str, cell: fn(PolicyKind) -> Cell
     for kind in PolicyKind::ALL {
         let cell = cell(kind);
         // Steps of a typical run, measured on runs the benchmark does not time.
-        let steps = pool.install(|| run_cell(&cell, 2, 0..8, &|_| {})).agent_steps / 8;
+        let steps = pool.install(|| run_cell(&cell, 2, 0..8, &|_| {})).expect("finite").agent_steps / 8;
         group.throughput(Throughput::Elements(steps));
         let mut run = 0;
         group.bench_function(kind.name(), |b| {

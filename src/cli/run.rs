@@ -37,6 +37,11 @@ pub struct RunArgs {
 /// Reads and validates an experiment file with the command-line overrides.
 pub fn load(file: &Path, runs: Option<u64>, seed: Option<u64>, sets: &[String]) -> Result<Experiment> {
     let text = std::fs::read_to_string(file).with_context(|| format!("cannot read {}", file.display()))?;
+    parse(&text, &file.display().to_string(), runs, seed, sets)
+}
+
+/// Parses experiment `text` (from `origin`, for messages) with the overrides.
+pub fn parse(text: &str, origin: &str, runs: Option<u64>, seed: Option<u64>, sets: &[String]) -> Result<Experiment> {
     let mut overrides = sets.iter().map(|s| Override::parse(s)).collect::<Result<Vec<_>, _>>()?;
     let flags = [("run.runs", runs), ("run.seed", seed)];
     for (key, value) in flags {
@@ -45,36 +50,52 @@ pub fn load(file: &Path, runs: Option<u64>, seed: Option<u64>, sets: &[String]) 
             overrides.push(Override { key: key.into(), value: toml::Value::Integer(value) });
         }
     }
-    Experiment::from_toml(&text, &overrides).with_context(|| format!("{}", file.display()))
+    Experiment::from_toml(text, &overrides).with_context(|| origin.to_string())
 }
 
 /// Runs every cell and writes the results.
 pub fn run(args: &RunArgs) -> Result<()> {
     let experiment = load(&args.file, args.runs, args.seed, &args.overrides)?;
-    let threads = match args.threads {
-        Some(0) => bail!("--threads 0: use at least 1 thread"),
-        Some(n) => n,
-        None => std::thread::available_parallelism().map_or(1, usize::from),
-    };
+    let threads = thread_count(args.threads)?;
     let out = args.out.clone().unwrap_or_else(|| Path::new("results").join(&experiment.name));
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
+    execute(&experiment, &out, threads)?;
+    Ok(())
+}
 
+/// `--threads`, or every core.
+pub fn thread_count(threads: Option<usize>) -> Result<usize> {
+    match threads {
+        Some(0) => bail!("--threads 0: use at least 1 thread"),
+        Some(n) => Ok(n),
+        None => Ok(std::thread::available_parallelism().map_or(1, usize::from)),
+    }
+}
+
+/// Runs `experiment` on `threads` threads into `out`, and prints a summary line.
+pub fn execute(experiment: &Experiment, out: &Path, threads: usize) -> Result<RunInfo> {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
     let progress = progress_bar(experiment.cells.len() as u64 * experiment.runs);
     let start = Instant::now();
     let stats: Vec<CellStats> = pool.install(|| {
         experiment
             .cells
             .par_iter()
-            .map(|cell| run_cell(&cell.spec, experiment.seed, 0..experiment.runs, &|_| progress.inc(1)))
-            .collect()
-    });
+            .map(|cell| {
+                run_cell(&cell.spec, experiment.seed, 0..experiment.runs, &|_| progress.inc(1)).with_context(|| {
+                    let settings: Vec<String> =
+                        experiment.columns.iter().zip(&cell.labels).map(|(c, v)| format!("{c} = {v}")).collect();
+                    format!("in the cell {}", settings.join(", "))
+                })
+            })
+            .collect::<Result<_>>()
+    })?;
     progress.finish_and_clear();
     let info = RunInfo {
         threads,
         wall_time_seconds: start.elapsed().as_secs_f64(),
         agent_steps: stats.iter().map(|s| s.agent_steps).sum(),
     };
-    write_results(&out, &experiment, &stats, &info)?;
+    write_results(out, experiment, &stats, &info)?;
     println!(
         "{}: {} cells x {} runs, {} agent steps in {:.2} s ({:.1} M steps/s on {} threads) -> {}",
         experiment.name,
@@ -86,7 +107,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
         threads,
         out.display()
     );
-    Ok(())
+    Ok(info)
 }
 
 fn progress_bar(total: u64) -> ProgressBar {

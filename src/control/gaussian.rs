@@ -62,6 +62,11 @@ impl GaussianReinforce {
         self.baseline
     }
 
+    /// Whether μ, σ and ρ̄ are all finite.
+    pub fn is_finite(&self) -> bool {
+        self.mu.is_finite() && self.sigma.is_finite() && self.baseline.is_finite()
+    }
+
     /// Eq. 8: θ ~ bound[N(μ, σ)], clipped into `[theta_min, theta_max]`.
     pub fn draw<R: Rng + ?Sized>(&self, rng: &mut R) -> f64 {
         let z: f64 = StandardNormal.sample(rng);

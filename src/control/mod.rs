@@ -60,6 +60,11 @@ pub trait ExplorationControl {
     fn learned_mean(&self, _state: usize) -> Option<f64> {
         None
     }
+
+    /// Whether every number the control has learned is finite.
+    fn is_finite(&self) -> bool {
+        true
+    }
 }
 
 /// A constant parameter value, given in value space (ε, τ or φ).

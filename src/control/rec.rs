@@ -63,6 +63,10 @@ impl ExplorationControl for RecLocal {
     fn learned_mean(&self, state: usize) -> Option<f64> {
         Some(self.learners[state].mu())
     }
+
+    fn is_finite(&self) -> bool {
+        self.learners.iter().all(GaussianReinforce::is_finite)
+    }
 }
 
 /// Global REC (Eq. 13): one stateless Gaussian, as the tasks here have a
@@ -115,5 +119,9 @@ impl ExplorationControl for RecGlobal {
 
     fn end_episode(&mut self, episode_return: f64) {
         self.learner.update(self.theta, episode_return);
+    }
+
+    fn is_finite(&self) -> bool {
+        self.learner.is_finite()
     }
 }

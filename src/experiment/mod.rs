@@ -42,17 +42,22 @@ pub const CHUNK_RUNS: u64 = 8;
 ///     horizon: Horizon::Steps { steps: 5000 },
 ///     curve_bin: 100,
 /// };
-/// let stats = run_cell(&cell, 1, 0..16, &|_| {});
+/// let stats = run_cell(&cell, 1, 0..16, &|_| {})?;
 /// assert_eq!(stats.runs(), 16);
 /// assert_eq!(stats.curve.len(), 50); // 5000 steps in bins of 100
 /// assert!(stats.summary[0].mean() > 0.5); // average reward per step (random: 0)
-/// # Ok::<(), rec_lambda::ParameterError>(())
+/// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn run_cell(cell: &CellSpec, seed: u64, runs: Range<u64>, on_run_done: &(dyn Fn(u64) + Sync)) -> CellStats {
+pub fn run_cell(
+    cell: &CellSpec,
+    seed: u64,
+    runs: Range<u64>,
+    on_run_done: &(dyn Fn(u64) + Sync),
+) -> Result<CellStats, NumericalError> {
     let key = cell.key();
     let names = metric_names(cell);
     let chunk_starts: Vec<u64> = runs.clone().step_by(CHUNK_RUNS as usize).collect();
-    let chunks: Vec<CellStats> = chunk_starts
+    let chunks: Vec<Result<CellStats, NumericalError>> = chunk_starts
         .par_iter()
         .map(|&start| {
             let job = Job { cell, seed, key, runs: start..(start + CHUNK_RUNS).min(runs.end), on_run_done };
@@ -60,13 +65,48 @@ pub fn run_cell(cell: &CellSpec, seed: u64, runs: Range<u64>, on_run_done: &(dyn
         })
         .collect();
     // In chunk order, whichever thread finished first.
-    chunks
-        .into_iter()
-        .reduce(|mut total, chunk| {
-            total.merge(&chunk);
-            total
-        })
-        .unwrap_or_else(|| CellStats::new(&names, bins(cell), 0))
+    let mut total: Option<CellStats> = None;
+    for chunk in chunks {
+        let chunk = chunk?;
+        match &mut total {
+            Some(total) => total.merge(&chunk),
+            None => total = Some(chunk),
+        }
+    }
+    Ok(total.unwrap_or_else(|| CellStats::new(&names, bins(cell), 0)))
+}
+
+/// A run whose learned numbers stopped being finite. No valid configuration
+/// is known to cause one; a run that does is stopped rather than averaged in.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("run {run} produced non-finite {what}; its results are not written")]
+pub struct NumericalError {
+    /// The run index.
+    pub run: u64,
+    /// What was not finite.
+    pub what: &'static str,
+}
+
+/// Checks what a run learned and recorded; a NaN or infinity anywhere stops the cell.
+fn check_finite<P: Policy, C: ExplorationControl>(
+    learner: &Learner<P, C>,
+    stats: &CellStats,
+    run: u64,
+) -> Result<(), NumericalError> {
+    let fail = |what| Err(NumericalError { run, what });
+    if !learner.agent.table().iter().all(|q| q.is_finite()) {
+        return fail("action values Q(s,a)");
+    }
+    if !learner.control.is_finite() {
+        return fail("REC parameters (μ, σ or ρ̄)");
+    }
+    if !learner.policy.is_finite() {
+        return fail("VDBE exploration rates ε(s)");
+    }
+    if !stats.summary.iter().all(|m| m.mean().is_finite()) {
+        return fail("rewards");
+    }
+    Ok(())
 }
 
 /// The metrics `cell` records.
@@ -104,7 +144,7 @@ struct Job<'a> {
 }
 
 impl Job<'_> {
-    fn run(&self, names: &MetricNames) -> CellStats {
+    fn run(&self, names: &MetricNames) -> Result<CellStats, NumericalError> {
         match self.cell.environment {
             EnvironmentSpec::Crawler { reward_noise_sd } => self.with_env(CrawlingRobot::new(reward_noise_sd), names),
             EnvironmentSpec::MountainCar { bins } => {
@@ -117,7 +157,7 @@ impl Job<'_> {
         }
     }
 
-    fn with_env<E: Environment + Clone>(&self, env: E, names: &MetricNames) -> CellStats {
+    fn with_env<E: Environment + Clone>(&self, env: E, names: &MetricNames) -> Result<CellStats, NumericalError> {
         let (states, actions) = (env.num_states(), env.num_actions());
         let temperature = self.cell.policy.boltzmann_temperature;
         match self.cell.policy.kind {
@@ -133,7 +173,7 @@ impl Job<'_> {
         env: E,
         policy: impl Fn() -> P,
         names: &MetricNames,
-    ) -> CellStats {
+    ) -> Result<CellStats, NumericalError> {
         let states = env.num_states();
         let scale = self.cell.policy.kind.scale();
         match self.cell.control {
@@ -149,7 +189,7 @@ impl Job<'_> {
         policy: impl Fn() -> P,
         control: impl Fn() -> C,
         names: &MetricNames,
-    ) -> CellStats {
+    ) -> Result<CellStats, NumericalError> {
         let cell = self.cell;
         let mut stats = CellStats::new(names, bins(cell), env.num_states());
         for run in self.runs.clone() {
@@ -172,10 +212,11 @@ impl Job<'_> {
                     recorder.finish(&mut stats);
                 }
             }
+            check_finite(&learner, &stats, run)?;
             record_states(&learner, &mut stats);
             (self.on_run_done)(run);
         }
-        stats
+        Ok(stats)
     }
 }
 

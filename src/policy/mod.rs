@@ -79,4 +79,9 @@ pub trait Policy {
     fn exploration_rate(&self, _state: usize) -> Option<f64> {
         None
     }
+
+    /// Whether every number the policy has learned is finite.
+    fn is_finite(&self) -> bool {
+        true
+    }
 }

@@ -64,6 +64,10 @@ impl Policy for VdbeSoftmax {
         max_boltzmann_probabilities(values, self.epsilon[state], self.temperature, out);
     }
 
+    fn is_finite(&self) -> bool {
+        self.epsilon.iter().all(|e| e.is_finite())
+    }
+
     fn exploration_rate(&self, state: usize) -> Option<f64> {
         Some(self.epsilon[state])
     }
