@@ -18,6 +18,10 @@ struct Cli {
 enum Command {
     /// Run every cell of an experiment file and write summary.csv, curves.csv and manifest.json.
     Run(cli::run::RunArgs),
+    /// Run the paper's experiments (fig2, fig3 or all), draw the figures and write a claim-by-claim report.
+    Reproduce(cli::reproduce::ReproduceArgs),
+    /// Redraw the figures (and report) of a results directory.
+    Plot(cli::reproduce::PlotArgs),
     /// Print a mountain car's trajectory as CSV under a list of actions or a policy file.
     Trace(cli::trace::TraceArgs),
     /// Print every setting an experiment file may contain, as a Markdown table.
@@ -28,6 +32,8 @@ fn main() -> std::process::ExitCode {
     match Cli::parse().command {
         Command::Run(args) => report(cli::run::run(&args)),
         Command::Trace(args) => report(cli::trace::trace(&args)),
+        Command::Reproduce(args) => report(cli::reproduce::reproduce(&args)),
+        Command::Plot(args) => report(cli::reproduce::plot(&args)),
         Command::Keys => {
             print!("{}", rec_lambda::config::reference_markdown());
             std::process::ExitCode::SUCCESS

@@ -1,4 +1,5 @@
 //! The subcommands of the `rec-lambda` binary, one module each.
 
+pub mod reproduce;
 pub mod run;
 pub mod trace;

@@ -24,5 +24,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod claims;
+pub mod paper;
 pub mod plot;
 pub mod results;

@@ -1,0 +1,195 @@
+//! `rec-lambda reproduce` and `rec-lambda plot`: the paper's figures and a
+//! claim-by-claim report, from the shipped experiment files.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use clap::{Args, ValueEnum};
+
+use rec_lambda::config::{Experiment, Override};
+use rec_lambda::report::paper::{self, Paper, Setup};
+use rec_lambda::report::plot::LineFigure;
+use rec_lambda::report::results::ResultsTable;
+
+use super::run::{execute, thread_count};
+
+/// The shipped experiment files, compiled in so `reproduce` works from any directory.
+const FIG2_TOML: &str = include_str!("../../experiments/crawler.toml");
+const FIG3_TOML: &str = include_str!("../../experiments/mountain-car-two-goals.toml");
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Which {
+    /// Figure 2: the crawling robot under REC-local.
+    Fig2,
+    /// Figure 3: the two-goal mountain car under REC-global.
+    Fig3,
+    /// Both.
+    All,
+}
+
+#[derive(Args)]
+pub struct ReproduceArgs {
+    /// Which figure.
+    #[arg(value_enum)]
+    which: Which,
+    /// A small profile (few runs, a coarse λ grid) through the same code path: seconds, not minutes.
+    #[arg(long)]
+    quick: bool,
+    /// Base directory: results go to <OUT>/fig2 and <OUT>/fig3.
+    #[arg(long, default_value = "results")]
+    out: PathBuf,
+    /// Worker threads [default: all cores].
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Experiment seed (overrides run.seed of every experiment).
+    #[arg(long)]
+    seed: Option<u64>,
+}
+
+/// Runs the chosen figures' experiments, then draws and reports.
+pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
+    let threads = thread_count(args.threads)?;
+    let figures: &[Paper] = match args.which {
+        Which::Fig2 => &[Paper::Figure2],
+        Which::Fig3 => &[Paper::Figure3],
+        Which::All => &[Paper::Figure2, Paper::Figure3],
+    };
+    for &figure in figures {
+        let start = Instant::now();
+        let dir = args.out.join(figure.name());
+        let setup = run_figure(figure, &dir, args, threads)?;
+        let report = paper::write_report(&dir, figure, &setup)?;
+        std::fs::write(dir.join("setup.json"), serde_json::to_string_pretty(&setup)? + "\n")
+            .with_context(|| format!("cannot write {}", dir.join("setup.json").display()))?;
+        println!("{}: done in {:.1} s -> {}", figure.name(), start.elapsed().as_secs_f64(), report.display());
+    }
+    Ok(())
+}
+
+/// The settings `--quick` changes, per figure.
+fn quick_overrides(figure: Paper) -> &'static [&'static str] {
+    match figure {
+        Paper::Figure2 => &["run.runs=20", "agent.lambda=[0, 0.5, 1]"],
+        Paper::Figure3 => &["run.runs=10", "run.episodes=100", "agent.lambda=[0, 0.4, 1]"],
+    }
+}
+
+fn run_figure(figure: Paper, dir: &Path, args: &ReproduceArgs, threads: usize) -> Result<Setup> {
+    let text = match figure {
+        Paper::Figure2 => FIG2_TOML,
+        Paper::Figure3 => FIG3_TOML,
+    };
+    let mut changes: Vec<String> = Vec::new();
+    if args.quick {
+        changes.extend(quick_overrides(figure).iter().map(|s| s.to_string()));
+    }
+    if let Some(seed) = args.seed {
+        changes.push(format!("run.seed={seed}"));
+    }
+    let rec = experiment(text, &changes)?;
+    execute(&rec, &dir.join("rec"), threads)?;
+
+    // Beyond the paper: each policy under fixed parameters, on a coarse λ grid.
+    let fixed_runs = match figure {
+        Paper::Figure2 => rec.runs,
+        Paper::Figure3 => rec.runs.min(50),
+    };
+    for policy in paper::POLICIES {
+        let values: Vec<String> = paper::fixed_values(policy).iter().map(f64::to_string).collect();
+        let mut fixed_changes = changes.clone();
+        fixed_changes.extend([
+            format!("exploration.policy={policy}"),
+            "exploration.control=fixed".into(),
+            format!("exploration.value=[{}]", values.join(", ")),
+            "agent.lambda=[0, 0.5, 1]".into(),
+            format!("run.runs={fixed_runs}"),
+        ]);
+        let fixed = experiment(text, &fixed_changes)?;
+        execute(&fixed, &dir.join(format!("fixed-{policy}")), threads)?;
+    }
+    let mut command = format!("rec-lambda reproduce {}", figure.name());
+    if args.quick {
+        command += " --quick";
+    }
+    if let Some(seed) = args.seed {
+        command += &format!(" --seed {seed}");
+    }
+    Ok(Setup {
+        figure: figure.name().into(),
+        command,
+        experiment_toml: text.into(),
+        overrides: changes,
+        fixed_note: format!(
+            "Beyond the paper, each policy also ran under fixed control (our choice of grid: ε ∈ {{{}}} for \
+             egreedy and mbe, τ ∈ {{{}}} for softmax, φ ∈ {{{}}} for vdbe-softmax) at λ ∈ {{0, 0.5, 1}} with \
+             {fixed_runs} runs per cell, otherwise as above.",
+            join(paper::fixed_values("egreedy")),
+            join(paper::fixed_values("softmax")),
+            join(paper::fixed_values("vdbe-softmax")),
+        ),
+    })
+}
+
+fn join(values: &[f64]) -> String {
+    values.iter().map(f64::to_string).collect::<Vec<_>>().join(", ")
+}
+
+fn experiment(text: &str, changes: &[String]) -> Result<Experiment> {
+    let overrides = changes.iter().map(|c| Override::parse(c)).collect::<Result<Vec<_>, _>>()?;
+    Ok(Experiment::from_toml(text, &overrides)?)
+}
+
+#[derive(Args)]
+pub struct PlotArgs {
+    /// A results directory: one written by `reproduce` (figures and report are redrawn), or by `run`.
+    dir: PathBuf,
+    /// For a `run` directory: the metric on the y axis.
+    #[arg(long, default_value = "mean")]
+    metric: String,
+    /// For a `run` directory: the x axis column.
+    #[arg(long, default_value = "lambda")]
+    x: String,
+    /// For a `run` directory: one line per value of this column.
+    #[arg(long, default_value = "policy")]
+    series: String,
+    /// For a `run` directory: one panel per value of this column.
+    #[arg(long, default_value = "alpha")]
+    panels: String,
+    /// For a `run` directory: keep only rows with column = value (repeatable).
+    #[arg(long = "filter", value_name = "COLUMN=VALUE")]
+    filters: Vec<String>,
+}
+
+/// Redraws figures (and the report) from a results directory.
+pub fn plot(args: &PlotArgs) -> Result<()> {
+    let setup_file = args.dir.join("setup.json");
+    if setup_file.exists() {
+        let text = std::fs::read_to_string(&setup_file)?;
+        let setup: Setup = serde_json::from_str(&text).with_context(|| format!("{}", setup_file.display()))?;
+        let figure = Paper::from_name(&setup.figure)
+            .with_context(|| format!("{}: unknown figure {:?}", setup_file.display(), setup.figure))?;
+        let report = paper::write_report(&args.dir, figure, &setup)?;
+        println!("redrew {} -> {}", args.dir.join("figures").display(), report.display());
+        return Ok(());
+    }
+    let summary = ResultsTable::summary(&args.dir)?;
+    let runs = summary.number(0, "runs")?;
+    let name = args.dir.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let mut figure = LineFigure::new(&args.x, &args.metric)
+        .series(&args.series)
+        .title(&format!("{name}: {} ({runs} runs, 95% CI)", args.metric))
+        .x_label(&args.x)
+        .y_label(&args.metric);
+    if summary.distinct(&args.panels)?.len() > 1 {
+        figure = figure.panels(&args.panels);
+    }
+    for filter in &args.filters {
+        let (column, value) = filter.split_once('=').with_context(|| format!("--filter {filter}: use COLUMN=VALUE"))?;
+        figure = figure.filter(column, value);
+    }
+    let stem = args.dir.join("figures").join(format!("{}-vs-{}", args.metric, args.x));
+    let files = figure.draw(&summary, &stem)?;
+    println!("drew {}", files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(", "));
+    Ok(())
+}
