@@ -231,14 +231,17 @@ fn rises(curve: &[(f64, Point)]) -> (Verdict, String) {
         Verdict::Agrees if rho >= 0.7 => Verdict::Agrees,
         _ => Verdict::NotResolved,
     };
+    let peak = curve.iter().max_by(|a, b| a.1.mean.total_cmp(&b.1.mean)).expect("a curve has points");
     let text = format!(
-        "λ = {} {} vs λ = {} {} (z = {:.1}), Spearman ρ over λ = {:.2}",
+        "λ = {} {} vs λ = {} {} (z = {:.1}), Spearman ρ over λ = {:.2}, highest at λ = {} ({})",
         last.0,
         last.1,
         first.0,
         first.1,
         diff.z(),
-        rho
+        rho,
+        peak.0,
+        peak.1
     );
     (verdict, text)
 }

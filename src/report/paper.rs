@@ -119,7 +119,7 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
     let (first_lambda, last_lambda) = (lambdas[0].clone(), lambdas[lambdas.len() - 1].clone());
     match paper {
         Paper::Figure2 => {
-            let title = format!("Crawling robot, REC-local: average reward per step ({runs} runs, 95% CI)");
+            let title = format!("Crawling robot, REC-local: average reward per step ({runs} runs, 95% CI bands)");
             let figure = LineFigure::new("lambda", "mean")
                 .series("policy")
                 .panels("alpha")
@@ -157,16 +157,17 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
                 ("left_goal_rate", "fraction of episodes ending at the left goal", "left-goal"),
             ];
             for (metric, label, stem) in metrics {
-                let title = format!("Two-goal mountain car, REC-global: {label} ({runs} runs, 95% CI)");
+                let title = format!("Two-goal car, REC-global: {stem} ({runs} runs)");
                 let figure = LineFigure::new("lambda", metric)
                     .series("policy")
                     .title(&title)
                     .x_label("λ (trace decay)")
                     .y_label(label);
-                draw(figure, &summary, &format!("fig3-{stem}-vs-lambda"), format!("Figure 3: {label} against λ."))?;
+                let caption = format!("Figure 3: {label} against λ, with 95% confidence bands.");
+                draw(figure, &summary, &format!("fig3-{stem}-vs-lambda"), caption)?;
             }
             for lambda in [&first_lambda, &last_lambda] {
-                let title = format!("Two-goal mountain car, REC-global, λ = {lambda}: learning curves ({runs} runs)");
+                let title = format!("Two-goal car, REC-global, λ = {lambda}: learning ({runs} runs)");
                 let figure = LineFigure::new("end", "mean")
                     .series("policy")
                     .filter("lambda", lambda)
@@ -190,8 +191,8 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
         }
         let fixed = ResultsTable::summary(&fixed_dir)?;
         let fixed_runs = fixed.number(0, "runs")? as u64;
-        let title =
-            format!("{}, fixed {} ({policy}): {fixed_runs} runs, 95% CI", paper.title(), parameter_name(policy));
+        let task = if paper == Paper::Figure2 { "Crawling robot" } else { "Two-goal car" };
+        let title = format!("{task}, {policy}, fixed {} ({fixed_runs} runs)", parameter_name(policy));
         let mut figure = LineFigure::new("lambda", "mean")
             .series("value")
             .title(&title)
@@ -220,22 +221,20 @@ fn draw_heat_maps(dir: &Path, summary: &ResultsTable, lambda: &str) -> Result<Ve
         if rows.len() != 25 {
             continue;
         }
-        let mut maps = vec![(
-            "mu",
-            if parameter_name(policy) == "ε" {
-                "learned μ(s) = mean ε"
-            } else {
-                "learned μ(s) = mean log of the parameter"
-            },
-        )];
+        let mu = match parameter_name(policy) {
+            "ε" => "μ(s) of ε",
+            "τ" => "μ(s) of log τ",
+            _ => "μ(s) of log φ",
+        };
+        let mut maps = vec![("mu", mu)];
         if policy == "vdbe-softmax" {
-            maps.push(("epsilon", "VDBE exploration rate ε(s)"));
+            maps.push(("epsilon", "VDBE's ε(s)"));
         }
         for (metric, label) in maps {
             let values: Vec<f64> = (0..25).map(|r| rows.number(r, metric)).collect::<Result<_, _>>()?;
             let labels = HeatMapLabels {
-                title: format!("{policy}, α = {alpha}, λ = {lambda}: {label} after the run"),
-                value: label.into(),
+                title: format!("{policy}: {label} (α = {alpha}, λ = {lambda})"),
+                value: format!("{label}, mean over runs at the end"),
                 rows: "row (elbow joint; UP decreases)".into(),
                 cols: "column (arm joint; LEFT decreases)".into(),
             };

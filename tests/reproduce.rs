@@ -1,0 +1,119 @@
+//! `rec-lambda reproduce all --quick` and `rec-lambda plot`, end to end.
+
+use std::fs;
+use std::path::Path;
+
+use assert_cmd::Command;
+use tempfile::TempDir;
+
+fn rec_lambda() -> Command {
+    Command::cargo_bin("rec-lambda").expect("the binary is built")
+}
+
+/// Every PNG under `dir`, with its bytes.
+fn pngs(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut files: Vec<(String, Vec<u8>)> = fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "png" || e == "svg"))
+        .map(|p| (p.file_name().unwrap().to_string_lossy().into_owned(), fs::read(&p).unwrap()))
+        .collect();
+    files.sort();
+    files
+}
+
+fn png_size(bytes: &[u8]) -> (u32, u32) {
+    let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    let reader = decoder.read_info().expect("a valid PNG");
+    let info = reader.info();
+    (info.width, info.height)
+}
+
+#[test]
+fn quick_reproduction_writes_figures_and_a_report_naming_every_claim() {
+    let dir = TempDir::new().unwrap();
+    rec_lambda().args(["reproduce", "all", "--quick", "--out", dir.path().to_str().unwrap()]).assert().success();
+
+    for (fig, claims, figures) in [
+        (
+            "fig2",
+            &[
+                "Robot, α = 0.1: the higher λ, the better, for every policy.",
+                "Robot, α = 1.0: better than α = 0.1 overall.",
+                "Robot, α = 1.0: λ matters little.",
+                "Robot, α = 1.0: VDBE-Softmax is a bit better than the others.",
+                "REC-local is robust: results depend little on which policy it adapts.",
+            ][..],
+            &[
+                ("fig2-reward-vs-lambda.png", (1600, 600)),
+                ("fig2-curves-lambda-1.png", (1600, 600)),
+                ("fig2-mu-egreedy.png", (760, 600)),
+                ("fig2-epsilon-vdbe-softmax.png", (760, 600)),
+                ("fig2-fixed-softmax.png", (1600, 600)),
+            ][..],
+        ),
+        (
+            "fig3",
+            &[
+                "Mountain car: the higher λ, the more greedy the behaviour and the more episodes end at the left goal.",
+                "Mountain car: for MBE traces hurt.",
+                "Mountain car: VDBE-Softmax improves for 0.3 < λ < 0.5.",
+                "Mountain car: VDBE-Softmax degrades as λ → 1.",
+            ][..],
+            &[
+                ("fig3-return-vs-lambda.png", (800, 600)),
+                ("fig3-right-goal-vs-lambda.png", (800, 600)),
+                ("fig3-curves-lambda-0.png", (800, 600)),
+                ("fig3-fixed-mbe.png", (800, 600)),
+            ][..],
+        ),
+    ] {
+        let root = dir.path().join(fig);
+        for sub in ["rec", "fixed-egreedy", "fixed-softmax", "fixed-mbe", "fixed-vdbe-softmax"] {
+            for file in ["summary.csv", "curves.csv", "states.csv", "manifest.json"] {
+                assert!(root.join(sub).join(file).exists(), "{fig}/{sub}/{file}");
+            }
+        }
+        let report = fs::read_to_string(root.join("report.md")).unwrap();
+        for claim in claims {
+            assert!(report.contains(&format!("### {claim}")), "{fig} report lacks the claim {claim}");
+        }
+        assert_eq!(report.matches("**Verdict: ").count(), claims.len(), "one verdict per claim");
+        assert!(report.contains("## Beyond the paper: REC against the best fixed parameter"));
+        assert!(report.contains("--quick"));
+        for (name, size) in figures {
+            let bytes = fs::read(root.join("figures").join(name)).unwrap_or_else(|e| panic!("{fig}/{name}: {e}"));
+            assert_eq!(png_size(&bytes), *size, "{fig}/{name}");
+            assert!(report.contains(&format!("(figures/{name})")), "the report shows {name}");
+        }
+    }
+}
+
+#[test]
+fn plot_redraws_identical_figures_and_report() {
+    let dir = TempDir::new().unwrap();
+    rec_lambda().args(["reproduce", "fig2", "--quick", "--out", dir.path().to_str().unwrap()]).assert().success();
+    let root = dir.path().join("fig2");
+    let before = pngs(&root.join("figures"));
+    let report = fs::read(root.join("report.md")).unwrap();
+    fs::remove_dir_all(root.join("figures")).unwrap();
+    fs::remove_file(root.join("report.md")).unwrap();
+    rec_lambda().args(["plot", root.to_str().unwrap()]).assert().success();
+    assert_eq!(before.len(), pngs(&root.join("figures")).len());
+    assert!(before == pngs(&root.join("figures")), "redrawn figures differ");
+    assert_eq!(report, fs::read(root.join("report.md")).unwrap());
+}
+
+#[test]
+fn plot_draws_a_run_directory() {
+    let dir = TempDir::new().unwrap();
+    let out = dir.path().join("run");
+    rec_lambda()
+        .args(["run", "experiments/crawler.toml", "--runs", "4", "--set", "run.steps=300"])
+        .args(["--set", "agent.lambda=[0, 1]", "--out", out.to_str().unwrap()])
+        .assert()
+        .success();
+    rec_lambda().args(["plot", out.to_str().unwrap()]).assert().success();
+    let bytes = fs::read(out.join("figures").join("mean-vs-lambda.png")).unwrap();
+    assert_eq!(png_size(&bytes), (1600, 600));
+}
