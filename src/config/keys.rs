@@ -57,7 +57,7 @@ impl Kind {
             }
             (Kind::Float, Value::Float(x)) => {
                 if !x.is_finite() {
-                    return Err(ConfigError::invalid(key, &x.to_string(), "a finite number"));
+                    return Err(ConfigError::invalid(key, &number_text(*x), "a finite number"));
                 }
                 true
             }
@@ -70,14 +70,14 @@ impl Kind {
             }
             (Kind::Counts(n), Value::Array(items)) => {
                 if items.len() != n || !items.iter().all(|v| v.as_integer().is_some_and(|i| i >= 1)) {
-                    return Err(ConfigError::invalid(key, &value.to_string(), &self.describe()));
+                    return Err(ConfigError::invalid(key, &value_text(value), &self.describe()));
                 }
                 true
             }
             (Kind::Floats, Value::Array(items)) => {
                 let finite = |v: &Value| Kind::Float.check(key, v).is_ok();
                 if items.is_empty() || !items.iter().all(finite) {
-                    return Err(ConfigError::invalid(key, &value.to_string(), &self.describe()));
+                    return Err(ConfigError::invalid(key, &value_text(value), &self.describe()));
                 }
                 true
             }
@@ -303,6 +303,11 @@ pub(super) fn path_of(name: &str) -> String {
     }
 }
 
+/// What a missing setting is, from the schema: `: required (Discount γ ∈ (0, 1])`.
+pub(super) fn missing_hint(path: &str) -> String {
+    find(path).map_or_else(String::new, |k| format!(": {} ({})", k.default, k.doc.trim_end_matches('.')))
+}
+
 /// Why nothing reads `path`.
 pub(super) fn unused_reason(path: &str) -> String {
     match path {
@@ -335,6 +340,22 @@ pub(super) fn as_u64(path: &str, value: &Value) -> Result<u64, ConfigError> {
 /// A policy name (checked before).
 pub(super) fn policy_kind(name: &str) -> PolicyKind {
     PolicyKind::ALL.into_iter().find(|k| k.name() == name).expect("checked against POLICIES")
+}
+
+/// A number as a message shows it: in exponent form where plain digits would
+/// be long (`1e300`, not 301 digits).
+pub(super) fn number_text(x: f64) -> String {
+    let magnitude = x.abs();
+    if magnitude != 0.0 && !(1e-6..1e16).contains(&magnitude) { format!("{x:e}") } else { x.to_string() }
+}
+
+/// A value as a message shows it: as written, but numbers as [`number_text`].
+pub(super) fn value_text(value: &Value) -> String {
+    match value {
+        Value::Float(x) => number_text(*x),
+        Value::Array(items) => format!("[{}]", items.iter().map(value_text).collect::<Vec<_>>().join(", ")),
+        other => other.to_string(),
+    }
 }
 
 /// A value as it appears in an output column.

@@ -86,7 +86,7 @@ pub enum ConfigError {
         allowed: String,
     },
     /// A required setting is absent.
-    #[error("missing setting `{key}`")]
+    #[error("missing setting `{key}`{}", keys::missing_hint(key))]
     Missing {
         /// The dotted key.
         key: String,
@@ -283,6 +283,15 @@ impl Experiment {
         let ordered: Vec<(&str, &Axis)> = KEYS.iter().filter_map(|k| axes.get(k.path).map(|a| (k.path, a))).collect();
         let lengths: Vec<usize> = ordered.iter().map(|(_, a)| a.values.len()).collect();
         let swept: Vec<&str> = ordered.iter().filter(|(_, a)| a.swept).map(|(path, _)| *path).collect();
+        if sweep::cell_count(&lengths).is_none() {
+            let sizes: Vec<String> =
+                ordered.iter().filter(|(_, a)| a.swept).map(|(_, a)| a.values.len().to_string()).collect();
+            return Err(ConfigError::invalid(
+                &swept.join(" × "),
+                &format!("{} values", sizes.join(" × ")),
+                &format!("at most {} cells in one experiment (sweep fewer values)", sweep::MAX_CELLS),
+            ));
+        }
         let mut cells = Vec::new();
         for combination in sweep::product(&lengths) {
             let values: BTreeMap<&str, &Value> =
@@ -313,9 +322,10 @@ impl Experiment {
         Ok(Self { name, seed, runs, columns, cells, metrics, settings })
     }
 
-    /// Total agent steps of the experiment (an upper bound for episodic tasks).
+    /// Total agent steps of the experiment (an upper bound for episodic tasks),
+    /// `u64::MAX` if more.
     pub fn total_steps(&self) -> u64 {
-        self.cells.iter().map(|c| c.spec.steps_per_run().saturating_mul(self.runs)).sum()
+        self.cells.iter().fold(0, |total, c| total.saturating_add(c.spec.steps_per_run().saturating_mul(self.runs)))
     }
 }
 
@@ -458,11 +468,16 @@ impl Resolved<'_> {
     /// Turns a library range error into one that names the configuration key.
     fn locate(&self, e: ParameterError) -> ConfigError {
         let key = keys::path_of(e.name);
-        let cell: Vec<String> =
-            self.swept.iter().map(|k| format!("{} = {}", keys::column_name(k), self.values[k])).collect();
+        let cell: Vec<String> = self
+            .swept
+            .iter()
+            .map(|k| format!("{} = {}", keys::column_name(k), keys::value_text(self.values[k])))
+            .collect();
         let allowed =
             if cell.is_empty() { e.allowed } else { format!("{} (in the cell {})", e.allowed, cell.join(", ")) };
-        ConfigError::Invalid { key, value: e.value.to_string(), allowed }
+        // As the user wrote it where the file sets it (`bins = [a, b]`), else the default's value.
+        let value = self.values.get(key.as_str()).map_or_else(|| keys::number_text(e.value), |v| keys::value_text(v));
+        ConfigError::Invalid { key, value, allowed }
     }
 
     /// The printable value of column `path` for this cell.

@@ -3,6 +3,7 @@
 use toml::Value;
 
 use super::ConfigError;
+use super::keys::number_text;
 
 /// The values one setting takes across an experiment, and whether the user
 /// asked for a sweep (a list or a range, even of one element).
@@ -36,6 +37,12 @@ pub(super) fn axis(key: &str, value: &Value, natural_list: bool) -> Result<Axis,
     Ok(Axis { values: vec![value.clone()], swept: false })
 }
 
+/// The most values one range may expand to.
+const MAX_RANGE_VALUES: u64 = 1_000_000;
+
+/// The most cells one experiment may have (the product of its sweep axes).
+pub(super) const MAX_CELLS: usize = 1_000_000;
+
 /// Expands `{ from, to, step }` (inclusive).
 ///
 /// Values are `from + k·step`, computed in the decimal places of `from` and
@@ -57,32 +64,41 @@ fn range(key: &str, table: &toml::Table) -> Result<Vec<Value>, ConfigError> {
             Some(Value::Float(x)) => Ok(*x),
             Some(Value::Integer(i)) => Ok(*i as f64),
             Some(other) => Err(ConfigError::wrong_type(&full, "a number", other)),
-            None => Err(ConfigError::Missing { key: full }),
+            None => Err(ConfigError::invalid(
+                key,
+                &Value::Table(table.clone()).to_string(),
+                &format!(
+                    "a range with from, to and step, e.g. {{ from = 0.0, to = 1.0, step = 0.1 }} (`{full}` is missing)"
+                ),
+            )),
         }
     };
     let (from, to, step) = (number("from")?, number("to")?, number("step")?);
+    let written = format!("{{ from = {}, to = {}, step = {} }}", number_text(from), number_text(to), number_text(step));
     if !(from.is_finite() && to.is_finite() && step.is_finite()) {
-        return Err(ConfigError::invalid(
-            key,
-            &format!("{{ from = {from}, to = {to}, step = {step} }}"),
-            "finite numbers",
-        ));
+        return Err(ConfigError::invalid(key, &written, "finite numbers for from, to and step"));
     }
     if step <= 0.0 {
-        return Err(ConfigError::invalid(&format!("{key}.step"), &step.to_string(), "a step > 0"));
+        return Err(ConfigError::invalid(&format!("{key}.step"), &number_text(step), "a step > 0"));
     }
     if to < from {
         return Err(ConfigError::invalid(
             &format!("{key}.to"),
-            &to.to_string(),
-            &format!("to ≥ from = {from} (the range is inverted)"),
+            &number_text(to),
+            &format!("to ≥ from = {} (the range is inverted)", number_text(from)),
         ));
     }
     // Tolerate the rounding in (to − from)/step: 1.0/0.05 is 19.999999999999996.
-    let count = ((to - from) / step + 1e-9).floor() as u64 + 1;
-    if count > 1_000_000 {
-        return Err(ConfigError::invalid(key, &format!("{count} values"), "at most 1000000 values in a range"));
+    // Compared as a float first: to − from can overflow to ∞ (never NaN here).
+    let steps = (to - from) / step + 1e-9;
+    if steps >= MAX_RANGE_VALUES as f64 {
+        return Err(ConfigError::invalid(
+            key,
+            &written,
+            &format!("at most {MAX_RANGE_VALUES} values in a range (a larger step or a shorter range)"),
+        ));
     }
+    let count = steps.floor() as u64 + 1;
     let scale = match (decimal_scale(from), decimal_scale(step)) {
         // Exact only while every scaled value is an integer below 2^53.
         (Some(a), Some(b)) if to.abs().max(from.abs()) * a.max(b) < 9.0e15 => Some(a.max(b)),
@@ -106,8 +122,13 @@ fn decimal_scale(x: f64) -> Option<f64> {
     (decimals <= 15).then(|| 10f64.powi(decimals as i32))
 }
 
+/// The number of cells the axes of `lengths` make, if at most [`MAX_CELLS`].
+pub(super) fn cell_count(lengths: &[usize]) -> Option<usize> {
+    lengths.iter().try_fold(1usize, |total, &n| total.checked_mul(n).filter(|&t| t <= MAX_CELLS))
+}
+
 /// The Cartesian product of `axes`, each combination as indices into the axes,
-/// the last axis varying fastest.
+/// the last axis varying fastest. Call it for at most [`MAX_CELLS`] cells.
 pub(super) fn product(lengths: &[usize]) -> Vec<Vec<usize>> {
     let total: usize = lengths.iter().product();
     (0..total)
@@ -158,6 +179,9 @@ mod tests {
         assert!(err.to_string().contains("agent.lambda.step"), "{err}");
         let err = range("agent.lambda", &table("from = 0.0\nto = 1.0")).unwrap_err();
         assert!(err.to_string().contains("agent.lambda.step"), "{err}");
+        let err = range("agent.lambda", &table("from = -1e308\nto = 1e308\nstep = 1")).unwrap_err();
+        assert!(err.to_string().contains("at most 1000000 values"), "{err}");
+        assert!(err.to_string().contains("from = -1e308"), "{err}");
         let err = range("agent.lambda", &table("from = 0.0\nto = 1.0\nstep = 0.5\nstop = 2")).unwrap_err();
         assert!(err.to_string().contains("agent.lambda.stop"), "{err}");
     }

@@ -82,6 +82,9 @@ impl GaussianReinforce {
     pub fn update(&mut self, theta: f64, rho: f64) {
         let RecBounds { theta_min, theta_max, sigma_min, sigma_max } = self.bounds;
         let (mu, sigma) = (self.mu, self.sigma);
+        // Overflows only for |ρ| near f64::MAX / 2 (ρ̄ is an average of past
+        // ρ): validated rewards are at most 1e100, and a run that gets there
+        // anyway ends in a NaN or ∞ that its finiteness check reports.
         let advantage = rho - self.baseline;
         let deviation = theta - mu;
         // Eq. 9 / A1:34

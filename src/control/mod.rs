@@ -100,6 +100,9 @@ pub struct RecParams {
 }
 
 impl RecParams {
+    /// The largest σ bound [`validated`](Self::validated) accepts.
+    pub const MAX_SIGMA: f64 = 1e100;
+
     /// SPEC §3's defaults for a policy's scale, with REC step size `step_size`
     /// (by default the Q-learning α).
     ///
@@ -125,8 +128,10 @@ impl RecParams {
         }
     }
 
-    /// Checks the settings: ordered bounds, σ_min > 0, start values inside
-    /// their bounds, step size in (0, 1].
+    /// Checks the settings: ordered bounds, 0 < σ_min < σ_max ≤
+    /// [`MAX_SIGMA`](Self::MAX_SIGMA), start values inside their bounds, step
+    /// size in (0, 1]. Which θ bounds suit a policy is checked with the policy
+    /// ([`CellSpec::validated`](crate::experiment::CellSpec::validated)).
     pub fn validated(self) -> Result<Self, ParameterError> {
         let b = self.bounds;
         Range::Finite.check("theta_min", b.theta_min)?;
@@ -145,6 +150,15 @@ impl RecParams {
                 name: "sigma_max",
                 value: b.sigma_max,
                 allowed: format!("sigma_max > sigma_min = {}", b.sigma_min),
+            });
+        }
+        // Eq. 10 squares σ: a σ whose square overflows turns an update with
+        // ρ = ρ̄ into 0·∞ = NaN.
+        if b.sigma_max > Self::MAX_SIGMA {
+            return Err(ParameterError {
+                name: "sigma_max",
+                value: b.sigma_max,
+                allowed: "sigma_min < sigma_max ≤ 1e100 (σ² must not overflow)".into(),
             });
         }
         Range::Closed(b.theta_min, b.theta_max).check("mu_init", self.mu_init)?;

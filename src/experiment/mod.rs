@@ -9,7 +9,10 @@ mod record;
 mod spec;
 
 pub use record::{CellStats, ContinuingRecorder, EpisodicRecorder, MetricNames, STATE_METRICS, bin_count};
-pub use spec::{CellSpec, ControlSpec, EnvironmentSpec, Horizon, PolicyKind, PolicySpec};
+pub use spec::{
+    CellSpec, ControlSpec, EnvironmentSpec, Horizon, MAX_CURVE_POINTS, MAX_REWARD_SCALE, MAX_STATE_ACTION_PAIRS,
+    PolicyKind, PolicySpec,
+};
 
 use std::ops::Range;
 
@@ -20,6 +23,7 @@ use crate::control::{ExplorationControl, Fixed, RecGlobal, RecLocal};
 use crate::env::{ContinuousEnvironment, CrawlingRobot, Environment, MountainCar, Tabular, TwoGoalMountainCar};
 use crate::policy::{EpsilonGreedy, MaxBoltzmann, Policy, Softmax, VdbeSoftmax};
 use crate::run::{Learner, run_rng};
+use crate::stats::RunningStats;
 
 /// Runs per chunk: the unit of parallel work and of merging.
 pub const CHUNK_RUNS: u64 = 8;
@@ -27,6 +31,10 @@ pub const CHUNK_RUNS: u64 = 8;
 /// The statistics of runs `runs` of `cell`, in an experiment seeded `seed`.
 ///
 /// `on_run_done` is called after each run (from any thread), for progress.
+///
+/// `cell` must be [validated](CellSpec::validated). A run whose learned
+/// numbers or rewards stop being finite, or statistics over the runs that
+/// overflow, give a [`NumericalError`], never non-finite numbers in `Ok`.
 ///
 /// ```
 /// use rec_lambda::agent::QLambdaParams;
@@ -54,46 +62,106 @@ pub fn run_cell(
     runs: Range<u64>,
     on_run_done: &(dyn Fn(u64) + Sync),
 ) -> Result<CellStats, NumericalError> {
-    let key = cell.key();
-    let names = metric_names(cell);
-    let chunk_starts: Vec<u64> = runs.clone().step_by(CHUNK_RUNS as usize).collect();
-    let chunks: Vec<Result<CellStats, NumericalError>> = chunk_starts
-        .par_iter()
-        .map(|&start| {
-            let job = Job { cell, seed, key, runs: start..(start + CHUNK_RUNS).min(runs.end), on_run_done };
-            job.run(&names)
-        })
-        .collect();
-    // In chunk order, whichever thread finished first.
-    let mut total: Option<CellStats> = None;
-    for chunk in chunks {
-        let chunk = chunk?;
-        match &mut total {
-            Some(total) => total.merge(&chunk),
-            None => total = Some(chunk),
-        }
-    }
-    Ok(total.unwrap_or_else(|| CellStats::new(&names, bins(cell), 0)))
+    let chunks: Vec<Range<u64>> =
+        runs.clone().step_by(CHUNK_RUNS as usize).map(|start| start..(start + CHUNK_RUNS).min(runs.end)).collect();
+    fold(run_ranges(cell, seed, &chunks, on_run_done)?, runs)
+        .map(|total| total.unwrap_or_else(|| CellStats::new(&metric_names(cell), bins(cell), 0)))
 }
 
-/// A run whose learned numbers stopped being finite. No valid configuration
-/// is known to cause one; a run that does is stopped rather than averaged in.
+/// The statistics of chunks `chunks` of a cell with `runs` runs, one
+/// [`CellStats`] per chunk (chunk `k` is runs `k·CHUNK_RUNS ..`), unmerged:
+/// the unit that shards and resumed sweeps store. [`fold`] merges them.
+pub fn run_chunks(
+    cell: &CellSpec,
+    seed: u64,
+    runs: u64,
+    chunks: Range<usize>,
+    on_run_done: &(dyn Fn(u64) + Sync),
+) -> Result<Vec<CellStats>, NumericalError> {
+    let ranges: Vec<Range<u64>> =
+        chunks.map(|k| (k as u64 * CHUNK_RUNS)..((k as u64 + 1) * CHUNK_RUNS).min(runs)).collect();
+    run_ranges(cell, seed, &ranges, on_run_done)
+}
+
+/// Runs each range of runs as one chunk, in parallel; results in range order.
+fn run_ranges(
+    cell: &CellSpec,
+    seed: u64,
+    ranges: &[Range<u64>],
+    on_run_done: &(dyn Fn(u64) + Sync),
+) -> Result<Vec<CellStats>, NumericalError> {
+    let key = cell.key();
+    let names = metric_names(cell);
+    ranges.par_iter().map(|runs| Job { cell, seed, key, runs: runs.clone(), on_run_done }.run(&names)).collect()
+}
+
+/// Merges chunk statistics in the order given (always the chunk order, so
+/// the sums are the same whichever thread or machine computed a chunk), and
+/// checks that the totals over `runs` are finite. `None` for no chunks.
+pub fn fold(
+    chunks: impl IntoIterator<Item = CellStats>,
+    runs: Range<u64>,
+) -> Result<Option<CellStats>, NumericalError> {
+    let mut chunks = chunks.into_iter();
+    let Some(mut total) = chunks.next() else { return Ok(None) };
+    for chunk in chunks {
+        total.merge(&chunk);
+    }
+    // Merging can overflow what each chunk kept finite; the interval is what
+    // the summary reports besides mean and standard error.
+    let ci_finite = |m: &RunningStats| {
+        let (low, high) = m.ci95();
+        m.count() < 2 || (low.is_finite() && high.is_finite())
+    };
+    if !(stats_finite(&total) && total.summary.iter().all(ci_finite)) {
+        return Err(NumericalError { runs, what: "statistics over runs (a mean, variance or confidence interval)" });
+    }
+    Ok(Some(total))
+}
+
+/// FNV-1a, the stable 64-bit hash behind cell keys and configuration hashes.
+pub(crate) fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &byte| (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
+/// Numbers that stopped being finite: what a run learned or earned, or the
+/// statistics over runs. No validated cell is known to cause one (its rewards
+/// are bounded by [`MAX_REWARD_SCALE`]); a cell that does is stopped, not
+/// averaged in.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("run {run} produced non-finite {what}; its results are not written")]
+#[error("{} produced non-finite {what}; no results are written", describe_runs(runs))]
 pub struct NumericalError {
-    /// The run index.
-    pub run: u64,
+    /// The runs concerned: one run, or all of them when only the statistics
+    /// over them overflowed.
+    pub runs: Range<u64>,
     /// What was not finite.
     pub what: &'static str,
 }
 
-/// Checks what a run learned and recorded; a NaN or infinity anywhere stops the cell.
-fn check_finite<P: Policy, C: ExplorationControl>(
+fn describe_runs(runs: &Range<u64>) -> String {
+    if runs.end == runs.start + 1 { format!("run {}", runs.start) } else { format!("runs {runs:?}") }
+}
+
+/// Checks that every number `learner` has learned is finite: the action
+/// values Q(s,a), the control's μ, σ and ρ̄, the policy's ε(s). `run` is the
+/// run index the error names. [`run_cell`] calls it after every run.
+///
+/// ```
+/// use rec_lambda::agent::{QLambda, QLambdaParams};
+/// use rec_lambda::control::Fixed;
+/// use rec_lambda::experiment::check_learner;
+/// use rec_lambda::policy::EpsilonGreedy;
+/// use rec_lambda::run::Learner;
+///
+/// let learner = Learner::new(QLambda::new(2, 2, QLambdaParams::new(0.5, 0.9, 0.8)?), EpsilonGreedy::new(2), Fixed::new(0.1));
+/// assert_eq!(check_learner(&learner, 3), Ok(()));
+/// # Ok::<(), rec_lambda::ParameterError>(())
+/// ```
+pub fn check_learner<P: Policy, C: ExplorationControl>(
     learner: &Learner<P, C>,
-    stats: &CellStats,
     run: u64,
 ) -> Result<(), NumericalError> {
-    let fail = |what| Err(NumericalError { run, what });
+    let fail = |what| Err(NumericalError { runs: run..run + 1, what });
     if !learner.agent.table().iter().all(|q| q.is_finite()) {
         return fail("action values Q(s,a)");
     }
@@ -103,10 +171,15 @@ fn check_finite<P: Policy, C: ExplorationControl>(
     if !learner.policy.is_finite() {
         return fail("VDBE exploration rates ε(s)");
     }
-    if !stats.summary.iter().all(|m| m.mean().is_finite()) {
-        return fail("rewards");
-    }
     Ok(())
+}
+
+/// Whether every recorded mean and variance is finite (a variance needs two
+/// runs; the standard error then is finite too).
+fn stats_finite(stats: &CellStats) -> bool {
+    let finite = |m: &RunningStats| m.mean().is_finite() && (m.count() < 2 || m.variance().is_finite());
+    let curve = stats.curve.iter().chain(&stats.states).flatten();
+    stats.summary.iter().chain(curve).filter(|m| m.count() > 0).all(finite)
 }
 
 /// The metrics `cell` records.
@@ -212,7 +285,10 @@ impl Job<'_> {
                     recorder.finish(&mut stats);
                 }
             }
-            check_finite(&learner, &stats, run)?;
+            check_learner(&learner, run)?;
+            if !stats_finite(&stats) {
+                return Err(NumericalError { runs: run..run + 1, what: "rewards or statistics over runs" });
+            }
             record_states(&learner, &mut stats);
             (self.on_run_done)(run);
         }

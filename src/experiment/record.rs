@@ -5,7 +5,7 @@ use crate::run::{Episode, EpisodeEnd};
 use crate::stats::RunningStats;
 
 /// Names of the metrics of one cell, in column order.
-#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct MetricNames {
     /// Summary metrics: one value per run. The first is `mean`.
     pub summary: Vec<String>,
@@ -44,7 +44,7 @@ fn state_metrics() -> Vec<String> {
 }
 
 /// Summary and curve statistics over a set of runs.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CellStats {
     /// Per summary metric.
     pub summary: Vec<RunningStats>,

@@ -14,7 +14,9 @@ pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
             ties += 1;
         }
     }
-    if ties == 1 {
+    // No tie; or no value compares at all (every one NaN): then action 0, and
+    // the run's finiteness check reports the NaN rather than a panic here.
+    if ties <= 1 {
         return best_action;
     }
     let k = rng.random_range(0..ties);

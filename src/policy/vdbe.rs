@@ -73,7 +73,9 @@ impl Policy for VdbeSoftmax {
     }
 
     fn observe_value_change(&mut self, state: usize, value_change: f64, sensitivity: f64) {
-        // Eq. 7: ε(s_e) ← ε(s_e) + δ·[1 − exp(−|α·Δ·e|/φ) − ε(s_e)]
+        // Eq. 7: ε(s_e) ← ε(s_e) + δ·[1 − exp(−|α·Δ·e|/φ) − ε(s_e)]. With a
+        // tiny φ the quotient may overflow to ∞; exp(−∞) = 0 is then the exact
+        // limit. φ > 0 is validated, so 0/0 cannot arise from a finite change.
         let epsilon = &mut self.epsilon[state];
         *epsilon += self.delta * (1.0 - (-value_change.abs() / sensitivity).exp() - *epsilon);
     }
