@@ -18,6 +18,8 @@ struct Cli {
 enum Command {
     /// Run every cell of an experiment file and write summary.csv, curves.csv and manifest.json.
     Run(cli::run::RunArgs),
+    /// Combine the output directories of `run --shard I/N` into the single-machine result files.
+    Merge(cli::merge::MergeArgs),
     /// Run the paper's experiments (fig2, fig3 or all), draw the figures and write a claim-by-claim report.
     Reproduce(cli::reproduce::ReproduceArgs),
     /// Redraw the figures (and report) of a results directory.
@@ -33,6 +35,7 @@ fn main() -> std::process::ExitCode {
         Command::Run(args) => report(cli::run::run(&args)),
         Command::Trace(args) => report(cli::trace::trace(&args)),
         Command::Reproduce(args) => report(cli::reproduce::reproduce(&args)),
+        Command::Merge(args) => report(cli::merge::merge(&args)),
         Command::Plot(args) => report(cli::reproduce::plot(&args)),
         Command::Keys => {
             print!("{}", rec_lambda::config::reference_markdown());

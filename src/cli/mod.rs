@@ -1,5 +1,6 @@
 //! The subcommands of the `rec-lambda` binary, one module each.
 
+pub mod merge;
 pub mod reproduce;
 pub mod run;
 pub mod trace;

@@ -12,7 +12,7 @@ use rec_lambda::report::paper::{self, Paper, Setup};
 use rec_lambda::report::plot::LineFigure;
 use rec_lambda::report::results::ResultsTable;
 
-use super::run::{execute, thread_count};
+use super::run::{Options, execute, thread_count};
 
 /// The shipped experiment files, compiled in so `reproduce` works from any directory.
 const FIG2_TOML: &str = include_str!("../../experiments/crawler.toml");
@@ -88,7 +88,9 @@ fn run_figure(figure: Paper, dir: &Path, args: &ReproduceArgs, threads: usize) -
         changes.push(format!("run.seed={seed}"));
     }
     let rec = experiment(text, &changes)?;
-    execute(&rec, &dir.join("rec"), threads)?;
+    // Resumes an interrupted reproduction of the same profile; replaces another profile's results.
+    let options = Options { shard: None, force: true };
+    execute(&rec, &dir.join("rec"), threads, options)?;
 
     // Beyond the paper: each policy under fixed parameters, on a coarse λ grid.
     let fixed_runs = match figure {
@@ -106,7 +108,7 @@ fn run_figure(figure: Paper, dir: &Path, args: &ReproduceArgs, threads: usize) -
             format!("run.runs={fixed_runs}"),
         ]);
         let fixed = experiment(text, &fixed_changes)?;
-        execute(&fixed, &dir.join(format!("fixed-{policy}")), threads)?;
+        execute(&fixed, &dir.join(format!("fixed-{policy}")), threads, options)?;
     }
     let mut command = format!("rec-lambda reproduce {}", figure.name());
     if args.quick {

@@ -10,8 +10,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
 use rec_lambda::config::{Experiment, Override};
-use rec_lambda::experiment::{CellStats, run_cell};
-use rec_lambda::output::{RunInfo, write_results};
+use rec_lambda::experiment::{fold, run_chunks};
+use rec_lambda::output::parts::{Part, PartStore, assemble, chunk_count, plan};
+use rec_lambda::output::{CellRecord, RunInfo, write_results};
 
 #[derive(Args)]
 pub struct RunArgs {
@@ -32,6 +33,40 @@ pub struct RunArgs {
     /// Override a setting, e.g. --set agent.lambda=0.9 or --set "agent.lambda=[0, 0.5, 1]". Repeatable.
     #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
     overrides: Vec<String>,
+    /// Run only shard I of N (1 ≤ I ≤ N) of the work; combine the shards with `rec-lambda merge`.
+    #[arg(long, value_name = "I/N", value_parser = parse_shard)]
+    shard: Option<Shard>,
+    /// Discard results of a different configuration found in the output directory.
+    #[arg(long)]
+    force: bool,
+}
+
+/// Which part of the work this invocation does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// 1-based index.
+    pub index: usize,
+    /// Number of shards.
+    pub count: usize,
+}
+
+fn parse_shard(text: &str) -> Result<Shard, String> {
+    let bad = || format!("`{text}`: use I/N with 1 ≤ I ≤ N, e.g. 2/8");
+    let (i, n) = text.split_once('/').ok_or_else(bad)?;
+    let (index, count) = (i.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+    if index == 0 || index > count {
+        return Err(bad());
+    }
+    Ok(Shard { index, count })
+}
+
+/// How `execute` treats existing results and which work it does.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Options {
+    /// Only this shard's work.
+    pub shard: Option<Shard>,
+    /// Discard results of another configuration.
+    pub force: bool,
 }
 
 /// Reads and validates an experiment file with the command-line overrides.
@@ -58,7 +93,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let experiment = load(&args.file, args.runs, args.seed, &args.overrides)?;
     let threads = thread_count(args.threads)?;
     let out = args.out.clone().unwrap_or_else(|| Path::new("results").join(&experiment.name));
-    execute(&experiment, &out, threads)?;
+    execute(&experiment, &out, threads, Options { shard: args.shard, force: args.force })?;
     Ok(())
 }
 
@@ -72,32 +107,96 @@ pub fn thread_count(threads: Option<usize>) -> Result<usize> {
 }
 
 /// Runs `experiment` on `threads` threads into `out`, and prints a summary line.
-pub fn execute(experiment: &Experiment, out: &Path, threads: usize) -> Result<RunInfo> {
+///
+/// Each finished cell (or block of a split cell) is saved to `out/parts/` at
+/// once; work saved by an earlier invocation with the same configuration is
+/// not repeated. Without a shard the result files are then written; a shard
+/// only leaves its parts, for `merge`.
+pub fn execute(experiment: &Experiment, out: &Path, threads: usize, options: Options) -> Result<RunInfo> {
+    let shards = options.shard.map_or(1, |s| s.count);
+    let store = PartStore::open(out, experiment, shards, options.force)?;
+    let items: Vec<_> = plan(experiment, shards)
+        .into_iter()
+        .filter(|item| options.shard.is_none_or(|s| item.shard == s.index))
+        .collect();
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
-    let progress = progress_bar(experiment.cells.len() as u64 * experiment.runs);
+    let total_runs: u64 = items.iter().map(|i| i.runs(experiment.runs).count() as u64).sum();
+    let progress = progress_bar(total_runs);
+    let all_chunks = 0..chunk_count(experiment.runs);
     let start = Instant::now();
-    let stats: Vec<CellStats> = pool.install(|| {
-        experiment
-            .cells
-            .par_iter()
-            .map(|cell| {
-                run_cell(&cell.spec, experiment.seed, 0..experiment.runs, &|_| progress.inc(1)).with_context(|| {
-                    let settings: Vec<String> =
-                        experiment.columns.iter().zip(&cell.labels).map(|(c, v)| format!("{c} = {v}")).collect();
-                    format!("in the cell {}", settings.join(", "))
+    let parts: Vec<(Part, bool)> =
+        pool.install(|| {
+            items
+                .par_iter()
+                .map(|item| {
+                    if let Some(part) = store.load(item)? {
+                        progress.inc(item.runs(experiment.runs).count() as u64);
+                        return Ok((part, false));
+                    }
+                    let cell = &experiment.cells[item.cell];
+                    let started = Instant::now();
+                    let chunks = run_chunks(&cell.spec, experiment.seed, experiment.runs, item.chunks.clone(), &|_| {
+                        progress.inc(1)
+                    })
+                    .with_context(|| {
+                        let settings: Vec<String> =
+                            experiment.columns.iter().zip(&cell.labels).map(|(c, v)| format!("{c} = {v}")).collect();
+                        format!("in the cell {}", settings.join(", "))
+                    })?;
+                    // A whole cell keeps its merged total; a block keeps its chunks for `merge`.
+                    let stats = if item.chunks == all_chunks {
+                        vec![fold(chunks, 0..experiment.runs)?.expect("a cell has chunks")]
+                    } else {
+                        chunks
+                    };
+                    let part = Part {
+                        config_hash: store.config_hash(),
+                        item: item.clone(),
+                        stats,
+                        seconds: started.elapsed().as_secs_f64(),
+                    };
+                    store.save(&part)?;
+                    Ok((part, true))
                 })
-            })
-            .collect::<Result<_>>()
-    })?;
+                .collect::<Result<_>>()
+        })?;
     progress.finish_and_clear();
+    let (parts, fresh): (Vec<Part>, Vec<bool>) = parts.into_iter().unzip();
     let info = RunInfo {
         threads,
         wall_time_seconds: start.elapsed().as_secs_f64(),
-        agent_steps: stats.iter().map(|s| s.agent_steps).sum(),
+        agent_steps: parts
+            .iter()
+            .zip(&fresh)
+            .filter(|(_, f)| **f)
+            .flat_map(|(p, _)| &p.stats)
+            .map(|s| s.agent_steps)
+            .sum(),
     };
-    write_results(out, experiment, &stats, &info)?;
+    let resumed = fresh.iter().filter(|f| !**f).count();
+    if let Some(shard) = options.shard {
+        println!(
+            "{} shard {}/{}: {} work items ({resumed} already done), {} agent steps in {:.2} s -> {}; combine with rec-lambda merge",
+            experiment.name,
+            shard.index,
+            shard.count,
+            parts.len(),
+            info.agent_steps,
+            info.wall_time_seconds,
+            out.display()
+        );
+        return Ok(info);
+    }
+    let stats = assemble(experiment, shards, &parts)?;
+    let records: Vec<CellRecord> = (0..experiment.cells.len())
+        .map(|cell| {
+            let mine = || parts.iter().zip(&fresh).filter(move |(p, _)| p.item.cell == cell);
+            CellRecord { computed_now: mine().any(|(_, f)| *f), seconds: mine().map(|(p, _)| p.seconds).sum() }
+        })
+        .collect();
+    write_results(out, experiment, &stats, &records, &info)?;
     println!(
-        "{}: {} cells x {} runs, {} agent steps in {:.2} s ({:.1} M steps/s on {} threads) -> {}",
+        "{}: {} cells x {} runs, {} agent steps in {:.2} s ({:.1} M steps/s on {} threads){} -> {}",
         experiment.name,
         experiment.cells.len(),
         experiment.runs,
@@ -105,6 +204,7 @@ pub fn execute(experiment: &Experiment, out: &Path, threads: usize) -> Result<Ru
         info.wall_time_seconds,
         info.steps_per_second() / 1e6,
         threads,
+        if resumed > 0 { format!(", {resumed} cells resumed") } else { String::new() },
         out.display()
     );
     Ok(info)

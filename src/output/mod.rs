@@ -4,6 +4,8 @@
 //! a file back gives the same `f64` bits. Each file is written to a temporary
 //! name and renamed into place, so a reader never sees half a file.
 
+pub mod parts;
+
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -43,6 +45,15 @@ impl RunInfo {
     }
 }
 
+/// How one cell's results came about, for the manifest.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CellRecord {
+    /// Computed by this invocation (not resumed from an earlier one, or merged).
+    pub computed_now: bool,
+    /// Wall time of its computation, in seconds.
+    pub seconds: f64,
+}
+
 /// The header of `summary.csv` for an experiment with these columns and metrics.
 pub fn summary_header(columns: &[String], names: &MetricNames) -> Vec<String> {
     let mut header = columns.to_vec();
@@ -65,11 +76,12 @@ pub fn curves_header(columns: &[String], names: &MetricNames) -> Vec<String> {
 
 /// Writes the result files of `experiment` into `dir` (created if needed):
 /// `summary.csv`, `curves.csv`, `states.csv` and `manifest.json`.
-/// `stats[i]` belongs to `experiment.cells[i]`.
+/// `stats[i]` and `records[i]` belong to `experiment.cells[i]`.
 pub fn write_results(
     dir: &Path,
     experiment: &Experiment,
     stats: &[CellStats],
+    records: &[CellRecord],
     info: &RunInfo,
 ) -> Result<(), OutputError> {
     let names = &experiment.metrics;
@@ -77,7 +89,7 @@ pub fn write_results(
     write_atomically(&dir.join("summary.csv"), &summary_csv(experiment, names, stats))?;
     write_atomically(&dir.join("curves.csv"), &curves_csv(experiment, names, stats))?;
     write_atomically(&dir.join("states.csv"), &states_csv(experiment, names, stats))?;
-    write_atomically(&dir.join("manifest.json"), &manifest_json(experiment, names, info))
+    write_atomically(&dir.join("manifest.json"), &manifest_json(experiment, names, records, info))
 }
 
 fn summary_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]) -> Vec<u8> {
@@ -139,17 +151,21 @@ fn states_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats])
     csv.into_inner().expect("writing to memory cannot fail")
 }
 
-fn manifest_json(experiment: &Experiment, names: &MetricNames, info: &RunInfo) -> Vec<u8> {
+fn manifest_json(experiment: &Experiment, names: &MetricNames, records: &[CellRecord], info: &RunInfo) -> Vec<u8> {
     #[derive(Serialize)]
     struct Cell<'a> {
         labels: &'a [String],
         key: u64,
         spec: &'a crate::experiment::CellSpec,
+        /// Parts of this cell computed by this invocation, and their wall time.
+        computed_now: bool,
+        seconds: f64,
     }
     #[derive(Serialize)]
     struct Manifest<'a> {
         name: &'a str,
         crate_version: &'static str,
+        config_hash: String,
         seed: u64,
         runs: u64,
         threads: usize,
@@ -164,6 +180,7 @@ fn manifest_json(experiment: &Experiment, names: &MetricNames, info: &RunInfo) -
     let manifest = Manifest {
         name: &experiment.name,
         crate_version: env!("CARGO_PKG_VERSION"),
+        config_hash: format!("{:016x}", parts::config_hash(experiment)),
         seed: experiment.seed,
         runs: experiment.runs,
         threads: info.threads,
@@ -173,7 +190,18 @@ fn manifest_json(experiment: &Experiment, names: &MetricNames, info: &RunInfo) -
         columns: &experiment.columns,
         metrics: names,
         settings: &experiment.settings,
-        cells: experiment.cells.iter().map(|c| Cell { labels: &c.labels, key: c.spec.key(), spec: &c.spec }).collect(),
+        cells: experiment
+            .cells
+            .iter()
+            .zip(records)
+            .map(|(c, r)| Cell {
+                labels: &c.labels,
+                key: c.spec.key(),
+                spec: &c.spec,
+                computed_now: r.computed_now,
+                seconds: r.seconds,
+            })
+            .collect(),
     };
     let mut json = serde_json::to_vec_pretty(&manifest).expect("the manifest always serialises");
     json.push(b'\n');
