@@ -13,7 +13,7 @@
 //!
 //! | module | job |
 //! |---|---|
-//! | [`env`] | [`Environment`](env::Environment): a tabular task (states and actions as indices); the crawling robot |
+//! | [`env`](mod@env) | [`Environment`](env::Environment): a tabular task (states and actions as indices); the crawling robot, the mountain cars and the state encoder that makes them tabular |
 //! | [`agent`] | [`QLambda`](agent::QLambda): action values and the sparse trace list, Algorithm 1 lines 14-31 |
 //! | [`policy`] | [`Policy`](policy::Policy): ε-Greedy, Softmax, Max-Boltzmann, VDBE-Softmax |
 //! | [`control`] | [`ExplorationControl`](control::ExplorationControl): fixed, REC-local, REC-global, on the policy-agnostic [`GaussianReinforce`](control::GaussianReinforce) |
@@ -21,18 +21,21 @@
 //! | [`experiment`] | cells of resolved settings, run in parallel, reproducibly |
 //! | [`stats`] | mean, standard error and 95% interval over runs |
 //! | [`config`] | experiment files (TOML) and their sweep axes, into cells |
-//! | [`output`] | `summary.csv`, `curves.csv`, `manifest.json` |
-//! | [`report`] | results files read back; figures |
+//! | [`output`] | `summary.csv`, `curves.csv`, `states.csv`, `manifest.json`; the per-cell parts that let sweeps resume and shards merge |
+//! | [`report`] | results files read back; figures; the paper's claims checked; `report.md` |
 //!
 //! The algorithmic core (`env` to `experiment`) knows nothing about files;
-//! `config` and `output` are the front-end layer the `rec-lambda` binary uses.
+//! `config`, `output` and `report` are the front-end layer the `rec-lambda`
+//! binary uses (its subcommands live in `src/cli/`, one module each).
 //!
 //! ## Reproducibility
 //!
 //! Every random draw of a run comes from one generator
 //! ([`run::run_rng`]) seeded from the experiment seed, the cell's key (a hash
 //! of its settings) and the run index, nothing else. Runs are aggregated in a
-//! fixed order, so results are bit-identical for any number of threads.
+//! fixed order, so results are bit-identical for any number of threads, any
+//! split into shards, and after any resume. (`exp` and `cos` come from the
+//! platform's libm, so another operating system may differ in the last bit.)
 //!
 //! ## Example
 //!

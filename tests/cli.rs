@@ -1,9 +1,11 @@
 //! The `rec-lambda` binary as a user runs it.
 
+mod common;
+use common::rec_lambda;
+
 use std::fs;
 use std::path::Path;
 
-use assert_cmd::Command;
 use predicates::prelude::*;
 use tempfile::TempDir;
 
@@ -24,10 +26,6 @@ runs = 20
 steps = 300
 seed = 7
 "#;
-
-fn rec_lambda() -> Command {
-    Command::cargo_bin("rec-lambda").expect("the binary is built")
-}
 
 fn write_experiment(dir: &TempDir, text: &str) -> std::path::PathBuf {
     let path = dir.path().join("experiment.toml");

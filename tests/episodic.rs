@@ -1,14 +1,12 @@
 //! Episodic experiments and `rec-lambda trace` through the binary.
 
+mod common;
+use common::rec_lambda;
+
 use std::fs;
 
-use assert_cmd::Command;
 use predicates::prelude::*;
 use tempfile::TempDir;
-
-fn rec_lambda() -> Command {
-    Command::cargo_bin("rec-lambda").expect("the binary is built")
-}
 
 const TWO_GOALS: &str = r#"
 name = "two-goals-small"

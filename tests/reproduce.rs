@@ -1,14 +1,12 @@
 //! `rec-lambda reproduce all --quick` and `rec-lambda plot`, end to end.
 
+mod common;
+use common::rec_lambda;
+
 use std::fs;
 use std::path::Path;
 
-use assert_cmd::Command;
 use tempfile::TempDir;
-
-fn rec_lambda() -> Command {
-    Command::cargo_bin("rec-lambda").expect("the binary is built")
-}
 
 /// Every PNG under `dir`, with its bytes.
 fn pngs(dir: &Path) -> Vec<(String, Vec<u8>)> {

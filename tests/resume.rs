@@ -1,12 +1,14 @@
 //! Sweeps that survive: resume after SIGKILL, shards merged, wrong merges and
 //! changed configurations refused.
 
+mod common;
+use common::rec_lambda;
+
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Stdio;
 use std::time::{Duration, Instant};
 
-use assert_cmd::Command;
 use predicates::prelude::*;
 use tempfile::TempDir;
 
@@ -25,10 +27,6 @@ control = "rec-local"
 runs = 16
 steps = 3000
 "#;
-
-fn rec_lambda() -> Command {
-    Command::cargo_bin("rec-lambda").expect("the binary is built")
-}
 
 fn setup() -> (TempDir, PathBuf) {
     let dir = TempDir::new().unwrap();

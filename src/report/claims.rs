@@ -397,46 +397,45 @@ pub fn figure3(summary: &ResultsTable) -> Result<Vec<Claim>, ResultsError> {
         "Mountain car: for MBE traces hurt.",
         "MBE's mean return at λ = 0 exceeds its average over all λ > 0 beyond chance.",
     );
-    claims.push(match returns.curve("mbe", &alpha) {
-        Some(curve) if curve.len() > 1 && curve[0].0 == 0.0 => {
-            let with: Vec<Point> = curve[1..].iter().map(|&(_, p)| p).collect();
-            let (without, with) = (curve[0].1, Point::average(&with));
-            let d = compare(without, with);
-            let evidence = vec![format!("λ = 0: {without} vs λ > 0 averaged: {with} (z = {:.1})", d.z())];
-            Claim { id, statement, criterion, evidence, verdict: d.verdict() }
-        }
-        _ => missing(id, statement, criterion, "mbe at λ = 0 and λ > 0"),
-    });
+    let mbe = returns.curve("mbe", &alpha).filter(|c| c.len() > 1 && c[0].0 == 0.0);
+    let without = mbe.map(|c| ("λ = 0".to_string(), c[0].1));
+    let with = mbe
+        .map(|c| ("λ > 0 averaged".to_string(), Point::average(&c[1..].iter().map(|&(_, p)| p).collect::<Vec<_>>())));
+    claims.push(exceeds(id, statement, criterion, without, with));
 
-    let vdbe = |lambda: f64| returns.at("vdbe-softmax", &alpha, lambda);
+    let vdbe = |lambda: f64| returns.at("vdbe-softmax", &alpha, lambda).map(|p| (format!("λ = {lambda}"), p));
     let (id, statement, criterion) = (
         "fig3-vdbe-middle-lambda",
         "Mountain car: VDBE-Softmax improves for 0.3 < λ < 0.5.",
         "VDBE-Softmax's mean return at λ = 0.4 exceeds its return at λ = 0 beyond chance.",
     );
-    claims.push(match (vdbe(0.4), vdbe(0.0)) {
-        (Some(mid), Some(zero)) => {
-            let d = compare(mid, zero);
-            let evidence = vec![format!("λ = 0.4: {mid} vs λ = 0: {zero} (z = {:.1})", d.z())];
-            Claim { id, statement, criterion, evidence, verdict: d.verdict() }
-        }
-        _ => missing(id, statement, criterion, "vdbe-softmax at λ = 0 and 0.4"),
-    });
+    claims.push(exceeds(id, statement, criterion, vdbe(0.4), vdbe(0.0)));
 
     let (id, statement, criterion) = (
         "fig3-vdbe-degrades",
         "Mountain car: VDBE-Softmax degrades as λ → 1.",
         "VDBE-Softmax's mean return at λ = 1 is below its return at λ = 0.4 beyond chance.",
     );
-    claims.push(match (vdbe(0.4), vdbe(1.0)) {
-        (Some(mid), Some(one)) => {
-            let d = compare(mid, one);
-            let evidence = vec![format!("λ = 1: {one} vs λ = 0.4: {mid} (z = {:.1})", -d.z())];
+    claims.push(exceeds(id, statement, criterion, vdbe(0.4), vdbe(1.0)));
+    Ok(claims)
+}
+
+/// A claim that the labelled point `high` exceeds `low` beyond chance.
+fn exceeds(
+    id: &'static str,
+    statement: &'static str,
+    criterion: &'static str,
+    high: Option<(String, Point)>,
+    low: Option<(String, Point)>,
+) -> Claim {
+    match (high, low) {
+        (Some((high_label, high)), Some((low_label, low))) => {
+            let d = compare(high, low);
+            let evidence = vec![format!("{high_label}: {high} vs {low_label}: {low} (z = {:.1})", d.z())];
             Claim { id, statement, criterion, evidence, verdict: d.verdict() }
         }
-        _ => missing(id, statement, criterion, "vdbe-softmax at λ = 0.4 and 1"),
-    });
-    Ok(claims)
+        _ => missing(id, statement, criterion, "the λ values the test compares"),
+    }
 }
 
 /// A claim that must hold for every policy: `check(policy)` gives each
