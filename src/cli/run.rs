@@ -11,7 +11,7 @@ use rayon::prelude::*;
 
 use rec_lambda::config::{Experiment, Override};
 use rec_lambda::experiment::{fold, run_chunks};
-use rec_lambda::output::parts::{Part, PartStore, assemble, chunk_count, plan};
+use rec_lambda::output::parts::{Part, PartStore, WorkItem, assemble, chunk_count, plan};
 use rec_lambda::output::{CellRecord, RunInfo, write_results};
 
 #[derive(Args)]
@@ -122,44 +122,10 @@ pub fn execute(experiment: &Experiment, out: &Path, threads: usize, options: Opt
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
     let total_runs: u64 = items.iter().map(|i| i.runs(experiment.runs).count() as u64).sum();
     let progress = progress_bar(total_runs);
-    let all_chunks = 0..chunk_count(experiment.runs);
     let start = Instant::now();
-    let parts: Vec<(Part, bool)> =
-        pool.install(|| {
-            items
-                .par_iter()
-                .map(|item| {
-                    if let Some(part) = store.load(item)? {
-                        progress.inc(item.runs(experiment.runs).count() as u64);
-                        return Ok((part, false));
-                    }
-                    let cell = &experiment.cells[item.cell];
-                    let started = Instant::now();
-                    let chunks = run_chunks(&cell.spec, experiment.seed, experiment.runs, item.chunks.clone(), &|_| {
-                        progress.inc(1)
-                    })
-                    .with_context(|| {
-                        let settings: Vec<String> =
-                            experiment.columns.iter().zip(&cell.labels).map(|(c, v)| format!("{c} = {v}")).collect();
-                        format!("in the cell {}", settings.join(", "))
-                    })?;
-                    // A whole cell keeps its merged total; a block keeps its chunks for `merge`.
-                    let stats = if item.chunks == all_chunks {
-                        vec![fold(chunks, 0..experiment.runs)?.expect("a cell has chunks")]
-                    } else {
-                        chunks
-                    };
-                    let part = Part {
-                        config_hash: store.config_hash(),
-                        item: item.clone(),
-                        stats,
-                        seconds: started.elapsed().as_secs_f64(),
-                    };
-                    store.save(&part)?;
-                    Ok((part, true))
-                })
-                .collect::<Result<_>>()
-        })?;
+    let parts: Vec<(Part, bool)> = pool.install(|| {
+        items.par_iter().map(|item| finish_item(experiment, &store, item, &progress)).collect::<Result<_>>()
+    })?;
     progress.finish_and_clear();
     let (parts, fresh): (Vec<Part>, Vec<bool>) = parts.into_iter().unzip();
     let info = RunInfo {
@@ -208,6 +174,40 @@ pub fn execute(experiment: &Experiment, out: &Path, threads: usize, options: Opt
         out.display()
     );
     Ok(info)
+}
+
+/// The part of `item`: read back if an earlier invocation finished it
+/// (`false`), else computed and saved at once (`true`).
+fn finish_item(
+    experiment: &Experiment,
+    store: &PartStore,
+    item: &WorkItem,
+    progress: &ProgressBar,
+) -> Result<(Part, bool)> {
+    if let Some(part) = store.load(item)? {
+        progress.inc(item.runs(experiment.runs).count() as u64);
+        return Ok((part, false));
+    }
+    let cell = &experiment.cells[item.cell];
+    let in_cell = || {
+        let settings: Vec<String> =
+            experiment.columns.iter().zip(&cell.labels).map(|(c, v)| format!("{c} = {v}")).collect();
+        format!("in the cell {}", settings.join(", "))
+    };
+    let started = Instant::now();
+    let chunks = run_chunks(&cell.spec, experiment.seed, experiment.runs, item.chunks.clone(), &|_| progress.inc(1))
+        .with_context(in_cell)?;
+    // A whole cell keeps its merged total; a block of a split cell keeps its
+    // chunks, so that `merge` can repeat the single-machine sums.
+    let stats = if item.chunks == (0..chunk_count(experiment.runs)) {
+        vec![fold(chunks, 0..experiment.runs).with_context(in_cell)?.expect("a cell has chunks")]
+    } else {
+        chunks
+    };
+    let part =
+        Part { config_hash: store.config_hash(), item: item.clone(), stats, seconds: started.elapsed().as_secs_f64() };
+    store.save(&part)?;
+    Ok((part, true))
 }
 
 fn progress_bar(total: u64) -> ProgressBar {
