@@ -4,6 +4,9 @@
 //! intermediate value is a short binary fraction: the arithmetic in the
 //! comments is exact in f64, and a tolerance of 1e-12 is only a safety net.
 
+mod chain;
+use chain::Chain;
+
 use proptest::prelude::*;
 use rand::RngExt;
 use rec_lambda::agent::{QLambda, QLambdaParams, Transition};
@@ -454,29 +457,6 @@ proptest! {
 // Episodes through the Learner (SPEC §1 step 1 truncation, §1.6)
 // ---------------------------------------------------------------------------
 
-/// One action; s0 →(r=1) s1 →(r=2) s2 →(r=4) terminal s3.
-struct Chain {
-    state: usize,
-}
-
-impl Environment for Chain {
-    fn num_states(&self) -> usize {
-        4
-    }
-    fn num_actions(&self) -> usize {
-        1
-    }
-    fn reset<R: rand::Rng + ?Sized>(&mut self, _rng: &mut R) -> usize {
-        self.state = 0;
-        0
-    }
-    fn step<R: rand::Rng + ?Sized>(&mut self, _action: usize, _rng: &mut R) -> rec_lambda::env::Step {
-        let reward = [1.0, 2.0, 4.0][self.state];
-        self.state += 1;
-        rec_lambda::env::Step { state: self.state, reward, terminal: self.state == 3 }
-    }
-}
-
 /// α = 0.5, γ = 0.5, λ = 0 (one action, so every step is greedy).
 /// Episode 1 (no limit): Q0 = 0.5·1 = 0.5; Q1 = 0.5·2 = 1; s2 → terminal:
 ///   Q2 = 0.5·4 = 2.
@@ -487,7 +467,7 @@ impl Environment for Chain {
 fn truncated_episode_still_bootstraps() {
     let agent = QLambda::new(4, 1, QLambdaParams::new(0.5, 0.5, 0.0).unwrap());
     let mut learner = Learner::new(agent, EpsilonGreedy::new(1), Fixed::new(0.0));
-    let mut env = Chain { state: 0 };
+    let mut env = Chain::new(1);
     let mut rng = run_rng(4, 0, 0);
     let ep = learner.run_episode(&mut env, 100, &mut rng);
     assert_eq!((ep.episode_return, ep.length), (7.0, 3));
@@ -511,7 +491,7 @@ fn truncated_episode_still_bootstraps() {
 fn episode_start_clears_the_trace_list() {
     let agent = QLambda::new(4, 1, QLambdaParams::new(0.5, 0.5, 1.0).unwrap());
     let mut learner = Learner::new(agent, EpsilonGreedy::new(1), Fixed::new(0.0));
-    let mut env = Chain { state: 0 };
+    let mut env = Chain::new(1);
     let mut rng = run_rng(5, 0, 0);
     learner.run_episode(&mut env, 100, &mut rng);
     assert_eq!(&learner.agent.table()[..3], &[1.5, 2.0, 2.0]);

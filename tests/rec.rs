@@ -1,5 +1,8 @@
 //! REINFORCE exploration control against SPEC §3 (Eq. 8-13), by hand.
 
+mod chain;
+use chain::Chain;
+
 use proptest::prelude::*;
 use rec_lambda::agent::{QLambda, QLambdaParams};
 use rec_lambda::control::{ExplorationControl, GaussianReinforce, RecBounds, RecGlobal, RecLocal, RecParams};
@@ -264,29 +267,6 @@ fn rec_global_end_of_episode_formula_linear() {
     close3(state_of(rec.learner()), (want_mu, want_sigma, 0.2), "REC-global");
 }
 
-/// Episodic chain: 3 steps paying 1, 2, 4, then terminal.
-struct Chain {
-    state: usize,
-}
-
-impl Environment for Chain {
-    fn num_states(&self) -> usize {
-        4
-    }
-    fn num_actions(&self) -> usize {
-        2
-    }
-    fn reset<R: rand::Rng + ?Sized>(&mut self, _rng: &mut R) -> usize {
-        self.state = 0;
-        0
-    }
-    fn step<R: rand::Rng + ?Sized>(&mut self, _action: usize, _rng: &mut R) -> Step {
-        let reward = [1.0, 2.0, 4.0][self.state];
-        self.state += 1;
-        Step { state: self.state, reward, terminal: self.state == 3 }
-    }
-}
-
 /// ε-greedy that records every parameter it is asked to act with.
 struct Recording {
     inner: EpsilonGreedy,
@@ -316,7 +296,7 @@ fn rec_global_in_the_learner_uses_undiscounted_return() {
     let rec = RecGlobal::new(ParameterScale::Linear, RecParams::defaults(ParameterScale::Linear, 0.1));
     let policy = Recording { inner: EpsilonGreedy::new(2), seen: Vec::new() };
     let mut learner = Learner::new(agent, policy, rec);
-    let mut env = Chain { state: 0 };
+    let mut env = Chain::new(2);
     let mut rng = run_rng(33, 0, 0);
     let ep = learner.run_episode(&mut env, 100, &mut rng);
     assert_eq!(ep.episode_return, 7.0);
