@@ -475,3 +475,11 @@ fn the_binary_refuses_bad_settings_and_writes_nothing() {
     );
     assert_binary_refuses(CRAWLER, &["run.runs=0"], &["run.runs", "runs ≥ 1"]);
 }
+
+#[test]
+fn rec_global_on_a_continuing_task_is_refused() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/crawler.toml")).unwrap();
+    let set = rec_lambda::config::Override::parse("exploration.control=rec-global").unwrap();
+    let err = rec_lambda::config::Experiment::from_toml(&text, &[set]).unwrap_err().to_string();
+    assert!(err.contains("exploration.control") && err.contains("rec-global") && err.contains("rec-local"), "{err}");
+}

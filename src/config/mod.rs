@@ -426,6 +426,17 @@ impl Resolved<'_> {
             Horizon::Episodes { .. } => 1,
         };
         let curve_bin = self.count_or("run.curve_bin", Some(default_bin))?;
+        if matches!((control, horizon), (ControlSpec::RecGlobal(_), Horizon::Steps { .. })) {
+            return Err(ConfigError::invalid(
+                "exploration.control",
+                "\"rec-global\"",
+                &format!(
+                    "\"fixed\" or \"rec-local\" for {}: rec-global learns from episode returns, \
+                     and a continuing task has one endless episode",
+                    environment.kind()
+                ),
+            ));
+        }
         CellSpec { environment, agent, policy, control, horizon, curve_bin }.validated().map_err(|e| self.locate(e))
     }
 
