@@ -16,7 +16,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Run every cell of an experiment file and write summary.csv, curves.csv and manifest.json.
+    /// Run every cell of an experiment file and write summary.csv, curves.csv, states.csv and manifest.json.
     Run(cli::run::RunArgs),
     /// Combine the output directories of `run --shard I/N` into the single-machine result files.
     Merge(cli::merge::MergeArgs),
