@@ -6,8 +6,8 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 
 use rec_lambda::config::Experiment;
-use rec_lambda::output::parts::{PartsConfig, assemble, config_hash, read_dir};
-use rec_lambda::output::{CellRecord, RunInfo, write_results};
+use rec_lambda::output::parts::{PartsConfig, assemble, cell_records, config_hash, read_dir};
+use rec_lambda::output::{RunInfo, write_results};
 
 #[derive(Args)]
 pub struct MergeArgs {
@@ -52,12 +52,8 @@ pub fn merge(args: &MergeArgs) -> Result<()> {
         );
     }
     let stats = assemble(&experiment, config.shards, &parts)?;
-    let records: Vec<CellRecord> = (0..experiment.cells.len())
-        .map(|cell| CellRecord {
-            computed_now: false,
-            seconds: parts.iter().filter(|p| p.item.cell == cell).map(|p| p.seconds).sum(),
-        })
-        .collect();
+    // Nothing is computed by a merge: every part was computed by a shard.
+    let records = cell_records(experiment.cells.len(), &parts, &vec![false; parts.len()]);
     let info = RunInfo {
         threads: 0,
         wall_time_seconds: records.iter().map(|r| r.seconds).sum(),

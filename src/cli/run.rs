@@ -11,8 +11,8 @@ use rayon::prelude::*;
 
 use rec_lambda::config::{Experiment, Override};
 use rec_lambda::experiment::{fold, run_chunks};
-use rec_lambda::output::parts::{Part, PartStore, WorkItem, assemble, chunk_count, plan};
-use rec_lambda::output::{CellRecord, RunInfo, write_results};
+use rec_lambda::output::parts::{Part, PartStore, WorkItem, assemble, cell_records, chunk_count, plan};
+use rec_lambda::output::{RunInfo, write_results};
 
 #[derive(Args)]
 pub struct RunArgs {
@@ -154,12 +154,7 @@ pub fn execute(experiment: &Experiment, out: &Path, threads: usize, options: Opt
         return Ok(info);
     }
     let stats = assemble(experiment, shards, &parts)?;
-    let records: Vec<CellRecord> = (0..experiment.cells.len())
-        .map(|cell| {
-            let mine = || parts.iter().zip(&fresh).filter(move |(p, _)| p.item.cell == cell);
-            CellRecord { computed_now: mine().any(|(_, f)| *f), seconds: mine().map(|(p, _)| p.seconds).sum() }
-        })
-        .collect();
+    let records = cell_records(experiment.cells.len(), &parts, &fresh);
     write_results(out, experiment, &stats, &records, &info)?;
     println!(
         "{}: {} cells x {} runs, {} agent steps in {:.2} s ({:.1} M steps/s on {} threads){} -> {}",

@@ -322,3 +322,14 @@ fn describe_missing(items: &[WorkItem], shards: usize) -> String {
         cells.join(", ")
     )
 }
+
+/// Each cell's record for the manifest: whether any of its parts was
+/// computed now (`fresh[i]` belongs to `parts[i]`) and their total wall time.
+pub fn cell_records(cells: usize, parts: &[Part], fresh: &[bool]) -> Vec<super::CellRecord> {
+    (0..cells)
+        .map(|cell| {
+            let mine = || parts.iter().zip(fresh).filter(move |(p, _)| p.item.cell == cell);
+            super::CellRecord { computed_now: mine().any(|(_, f)| *f), seconds: mine().map(|(p, _)| p.seconds).sum() }
+        })
+        .collect()
+}

@@ -278,10 +278,7 @@ pub fn figure2(summary: &ResultsTable) -> Result<Vec<Claim>, ResultsError> {
     claims.push(per_policy(&sweep, id, statement, criterion, |p| {
         let spread = |alpha: &str| -> Option<f64> {
             let means: Vec<f64> = sweep.curve(p, alpha)?.iter().map(|(_, q)| q.mean).collect();
-            Some(
-                means.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-                    - means.iter().copied().fold(f64::INFINITY, f64::min),
-            )
+            Some(spread(&means))
         };
         let (at_high, at_low) = (spread(high)?, spread(low)?);
         let verdict = if at_high < at_low / 2.0 {
