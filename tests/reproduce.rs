@@ -31,6 +31,7 @@ fn png_size(bytes: &[u8]) -> (u32, u32) {
 fn quick_reproduction_writes_figures_and_a_report_naming_every_claim() {
     let dir = TempDir::new().unwrap();
     rec_lambda().args(["reproduce", "all", "--quick", "--out", dir.path().to_str().unwrap()]).assert().success();
+    common::golden::check("reproduce-quick", dir.path());
 
     for (fig, claims, figures) in [
         (

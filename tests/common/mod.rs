@@ -6,3 +6,6 @@ use assert_cmd::Command;
 pub fn rec_lambda() -> Command {
     Command::cargo_bin("rec-lambda").expect("the binary is built")
 }
+
+#[allow(dead_code)]
+pub mod golden;

@@ -1,0 +1,72 @@
+//! Golden outputs of small runs of every shipped experiment file (see
+//! `common/golden.rs`); `reproduce all --quick` is compared in
+//! `tests/reproduce.rs`, which runs it anyway.
+
+mod common;
+use common::golden::check;
+use common::rec_lambda;
+
+use tempfile::TempDir;
+
+/// Runs `rec-lambda run FILE ARGS…` into a temporary directory and checks it.
+fn run_case(name: &str, file: &str, args: &[&str]) {
+    let dir = TempDir::new().unwrap();
+    let out = dir.path().join(name);
+    rec_lambda().args(["run", file]).args(args).args(["--out", out.to_str().unwrap()]).assert().success();
+    check(name, &out);
+}
+
+#[test]
+fn crawler_small_run_is_unchanged() {
+    run_case("crawler", "experiments/crawler.toml", &["--runs", "3", "--set", "run.steps=300"]);
+}
+
+#[test]
+fn two_goal_mountain_car_small_run_is_unchanged() {
+    run_case(
+        "mountain-car-two-goals",
+        "experiments/mountain-car-two-goals.toml",
+        &["--runs", "2", "--set", "run.episodes=4"],
+    );
+}
+
+#[test]
+fn mountain_car_small_run_is_unchanged() {
+    run_case("mountain-car", "experiments/mountain-car.toml", &["--runs", "3", "--set", "run.episodes=30"]);
+}
+
+#[test]
+fn fixed_controls_and_options_are_unchanged() {
+    // The settings the shipped files leave at their defaults: fixed values,
+    // zeroed other traces, another Θ, REC bounds and Boltzmann temperature.
+    run_case(
+        "crawler-options",
+        "experiments/crawler.toml",
+        &[
+            "--runs",
+            "9",
+            "--set",
+            "run.steps=400",
+            "--set",
+            "agent.alpha=0.5",
+            "--set",
+            "agent.lambda=[0, 0.7]",
+            "--set",
+            "agent.zero_other_traces=[false, true]",
+            "--set",
+            "agent.trace_threshold=0.01",
+            "--set",
+            "exploration.control=[fixed, rec-local]",
+            "--set",
+            "exploration.policy=[egreedy, vdbe-softmax]",
+            "--set",
+            "exploration.value=0.3",
+            "--set",
+            "exploration.boltzmann_temperature=0.5",
+            "--set",
+            "rec.sigma_init=0.2",
+            "--set",
+            "run.curve_bin=70",
+        ],
+    );
+}
