@@ -38,7 +38,7 @@ fn main() -> std::process::ExitCode {
         Command::Merge(args) => report(cli::merge::merge(&args)),
         Command::Plot(args) => report(cli::reproduce::plot(&args)),
         Command::Keys => {
-            print!("{}", rec_lambda::config::reference_markdown());
+            print!("{}", rec_lambda_sweep::config::reference_markdown());
             std::process::ExitCode::SUCCESS
         }
     }

@@ -1,8 +1,8 @@
 //! The claim checker on synthetic summaries built to agree and to disagree,
 //! so a checker that always says "agrees" fails here.
 
-use rec_lambda::report::claims::{self, Verdict, spearman};
-use rec_lambda::report::results::ResultsTable;
+use rec_lambda_report::claims::{self, Verdict, spearman};
+use rec_lambda_report::results::ResultsTable;
 
 const POLICIES: [&str; 4] = ["egreedy", "softmax", "mbe", "vdbe-softmax"];
 

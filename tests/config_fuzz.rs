@@ -7,7 +7,7 @@
 //! regression tests.
 
 use proptest::prelude::*;
-use rec_lambda::config::{ConfigError, Experiment, KEYS, Key, Kind, Override};
+use rec_lambda_sweep::config::{ConfigError, Experiment, KEYS, Key, Kind, Override};
 use toml::Value;
 
 const SHIPPED: [&str; 3] = [

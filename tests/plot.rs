@@ -4,10 +4,10 @@ use std::fs::File;
 use std::path::{Path, PathBuf};
 
 use assert_cmd::Command;
-use rec_lambda::report::plot::{
+use rec_lambda_report::plot::{
     Band, FIGURE_HEIGHT, HEATMAP_SIZE, HeatMapLabels, LineFigure, PANEL_WIDTH, PlotError, Runs, heatmap,
 };
-use rec_lambda::report::results::{ResultsError, ResultsTable};
+use rec_lambda_report::results::{ResultsError, ResultsTable};
 use tempfile::TempDir;
 
 /// A small crawler experiment: 2 α × 3 λ × 4 policies, 5 runs of 500 steps.

@@ -3,7 +3,7 @@
 #[test]
 fn the_readme_documents_every_setting() {
     let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    for key in rec_lambda::config::KEYS {
+    for key in rec_lambda_sweep::config::KEYS {
         assert!(
             readme.contains(&format!("| `{}` |", key.path)),
             "README lacks `{}`: paste `rec-lambda keys`",
@@ -11,7 +11,7 @@ fn the_readme_documents_every_setting() {
         );
     }
     assert!(
-        readme.contains(&rec_lambda::config::reference_markdown()),
+        readme.contains(&rec_lambda_sweep::config::reference_markdown()),
         "README's reference is stale: paste `rec-lambda keys`"
     );
 }

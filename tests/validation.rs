@@ -4,7 +4,7 @@
 
 use assert_cmd::Command;
 use predicates::prelude::*;
-use rec_lambda::config::{Experiment, Override};
+use rec_lambda_sweep::config::{Experiment, Override};
 use tempfile::TempDir;
 
 /// A valid crawler experiment; each test breaks one setting.
@@ -479,7 +479,7 @@ fn the_binary_refuses_bad_settings_and_writes_nothing() {
 #[test]
 fn rec_global_on_a_continuing_task_is_refused() {
     let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/crawler.toml")).unwrap();
-    let set = rec_lambda::config::Override::parse("exploration.control=rec-global").unwrap();
-    let err = rec_lambda::config::Experiment::from_toml(&text, &[set]).unwrap_err().to_string();
+    let set = rec_lambda_sweep::config::Override::parse("exploration.control=rec-global").unwrap();
+    let err = rec_lambda_sweep::config::Experiment::from_toml(&text, &[set]).unwrap_err().to_string();
     assert!(err.contains("exploration.control") && err.contains("rec-global") && err.contains("rec-local"), "{err}");
 }

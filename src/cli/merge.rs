@@ -5,9 +5,9 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 
-use rec_lambda::config::Experiment;
-use rec_lambda::output::parts::{PartsConfig, assemble, cell_records, config_hash, read_dir};
-use rec_lambda::output::{RunInfo, write_results};
+use rec_lambda_sweep::config::Experiment;
+use rec_lambda_sweep::output::parts::{PartsConfig, assemble, cell_records, config_hash, read_dir};
+use rec_lambda_sweep::output::{RunInfo, write_results};
 
 #[derive(Args)]
 pub struct MergeArgs {

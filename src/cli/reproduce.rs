@@ -7,10 +7,10 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 
-use rec_lambda::config::{Experiment, Override};
-use rec_lambda::report::paper::{self, Paper, Setup};
-use rec_lambda::report::plot::LineFigure;
-use rec_lambda::report::results::ResultsTable;
+use rec_lambda_report::paper::{self, Paper, Setup};
+use rec_lambda_report::plot::LineFigure;
+use rec_lambda_report::results::ResultsTable;
+use rec_lambda_sweep::config::{Experiment, Override};
 
 use super::run::{Options, execute, thread_count};
 

@@ -9,10 +9,10 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use rec_lambda::config::{Experiment, Override};
 use rec_lambda::experiment::{fold, run_chunks};
-use rec_lambda::output::parts::{Part, PartStore, WorkItem, assemble, cell_records, chunk_count, plan};
-use rec_lambda::output::{RunInfo, write_results};
+use rec_lambda_sweep::config::{Experiment, Override};
+use rec_lambda_sweep::output::parts::{Part, PartStore, WorkItem, assemble, cell_records, chunk_count, plan};
+use rec_lambda_sweep::output::{RunInfo, write_results};
 
 #[derive(Args)]
 pub struct RunArgs {

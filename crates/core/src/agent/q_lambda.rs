@@ -1,0 +1,189 @@
+//! Watkins' Q(λ) with replacing traces, as Algorithm 1 lines 14-31.
+
+use std::num::NonZeroUsize;
+
+use serde::{Deserialize, Serialize};
+
+use super::TraceList;
+use crate::error::{ParameterError, Range};
+
+/// The learning parameters of Q(λ).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct QLambdaParams {
+    /// Step size α ∈ (0, 1] (Eq. 3).
+    pub alpha: f64,
+    /// Discount γ ∈ (0, 1] (Eq. 1).
+    pub gamma: f64,
+    /// Trace decay λ ∈ [0, 1].
+    pub lambda: f64,
+    /// Θ > 0: a trace below it leaves the list (A1:23). Default 0.001 (our choice).
+    pub trace_threshold: f64,
+    /// Zero the traces of the other actions of a visited state (Singh & Sutton's
+    /// variant). Off by default, as in the paper and its reference code.
+    pub zero_other_traces: bool,
+}
+
+impl QLambdaParams {
+    /// Default Θ (our choice, MODEL.md §1).
+    pub const DEFAULT_TRACE_THRESHOLD: f64 = 0.001;
+
+    /// Checked parameters with the default Θ and traces of other actions kept.
+    ///
+    /// ```
+    /// use rec_lambda::agent::QLambdaParams;
+    /// let params = QLambdaParams::new(0.1, 0.95, 0.9)?;
+    /// assert_eq!(params.trace_threshold, 0.001);
+    /// assert!(QLambdaParams::new(0.0, 0.95, 0.9).is_err()); // α must be > 0
+    /// # Ok::<(), rec_lambda::ParameterError>(())
+    /// ```
+    pub fn new(alpha: f64, gamma: f64, lambda: f64) -> Result<Self, ParameterError> {
+        Self { alpha, gamma, lambda, trace_threshold: Self::DEFAULT_TRACE_THRESHOLD, zero_other_traces: false }
+            .validated()
+    }
+
+    /// Checks every field against its allowed range.
+    pub fn validated(self) -> Result<Self, ParameterError> {
+        Range::OpenClosed(0.0, 1.0).check("alpha", self.alpha)?;
+        Range::OpenClosed(0.0, 1.0).check("gamma", self.gamma)?;
+        Range::Closed(0.0, 1.0).check("lambda", self.lambda)?;
+        Range::Positive.check("trace_threshold", self.trace_threshold)?;
+        Ok(self)
+    }
+}
+
+/// One observed transition `(s, a, r, s')`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Transition {
+    /// The state `s` the action was taken in.
+    pub state: usize,
+    /// The action `a`.
+    pub action: usize,
+    /// The reward `r`.
+    pub reward: f64,
+    /// The successor `s'`.
+    pub next_state: usize,
+    /// Whether `s'` is terminal (then nothing is bootstrapped from it).
+    pub terminal: bool,
+}
+
+/// Tabular Q(λ): the action values `Q(s,a)` and the trace list.
+///
+/// ```
+/// use rec_lambda::agent::{QLambda, QLambdaParams, Transition};
+/// let mut agent = QLambda::new(2, 2, QLambdaParams::new(0.5, 0.9, 0.8)?);
+/// let t = Transition { state: 0, action: 1, reward: 2.0, next_state: 1, terminal: false };
+/// let td_error = agent.learn(&t, |_, _| {});
+/// assert_eq!(td_error, 2.0);                 // Δ = 2 + 0.9·0 − 0
+/// assert_eq!(agent.value(0, 1), 1.0);        // Q += α·Δ·e = 0.5·2·1
+/// # Ok::<(), rec_lambda::ParameterError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct QLambda {
+    params: QLambdaParams,
+    num_actions: usize,
+    q: Vec<f64>,
+    traces: TraceList,
+}
+
+impl QLambda {
+    /// All values 0 (A1:1), no traces.
+    pub fn new(num_states: usize, num_actions: usize, params: QLambdaParams) -> Self {
+        let num_pairs = num_states * num_actions;
+        Self { params, num_actions, q: vec![0.0; num_pairs], traces: TraceList::new(num_pairs) }
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &QLambdaParams {
+        &self.params
+    }
+
+    /// `Q(s, ·)`, the values of every action in `state`.
+    pub fn values(&self, state: usize) -> &[f64] {
+        let start = state * self.num_actions;
+        &self.q[start..start + self.num_actions]
+    }
+
+    /// `Q(s, a)`.
+    pub fn value(&self, state: usize, action: usize) -> f64 {
+        self.q[state * self.num_actions + action]
+    }
+
+    /// The whole table, state-major: `Q(s,a)` is at `s · |A| + a`.
+    pub fn table(&self) -> &[f64] {
+        &self.q
+    }
+
+    /// The trace list.
+    pub fn traces(&self) -> &TraceList {
+        &self.traces
+    }
+
+    /// `max_b Q(s, b)`.
+    pub fn max_value(&self, state: usize) -> f64 {
+        max_value(self.values(state))
+    }
+
+    /// The one-step target `r + γ·max_b Q(s', b)`, or `r` if `s'` is terminal.
+    ///
+    /// It is Δ's target (Eq. 3, A1:15) before the update and REC-local's
+    /// performance measure ρ (A1:33) after it.
+    pub fn target(&self, reward: f64, next_state: usize, terminal: bool) -> f64 {
+        if terminal { reward } else { reward + self.params.gamma * self.max_value(next_state) }
+    }
+
+    /// Clears the trace list: call at the start of every episode (MODEL.md §1.6).
+    pub fn begin_episode(&mut self) {
+        self.traces.clear();
+    }
+
+    /// One learning step, A1:14-31. Returns the TD error Δ.
+    ///
+    /// `on_update(s_e, α·Δ·e(s_e,a_e))` is called for every value it changes,
+    /// with the change; VDBE-Softmax adapts its ε(s_e) from it (Eq. 7).
+    pub fn learn(&mut self, t: &Transition, mut on_update: impl FnMut(usize, f64)) -> f64 {
+        let QLambdaParams { alpha, gamma, lambda, trace_threshold, zero_other_traces } = self.params;
+        let n = self.num_actions;
+        let pair = t.state * n + t.action;
+        // Non-zero, so `p / actions` cannot panic and is compiled away when
+        // `on_update` ignores the state.
+        let actions = NonZeroUsize::new(n).expect("at least one action");
+
+        // A1:15 — Δ ← r + γ·max_b Q(s',b) − Q(s,a)
+        let td_error = self.target(t.reward, t.next_state, t.terminal) - self.q[pair];
+
+        // A1:17 — e(s,a) ← 1 (replacing)
+        if zero_other_traces {
+            for other in (t.state * n..(t.state + 1) * n).filter(|&p| p != pair) {
+                self.traces.remove(other);
+            }
+        }
+        self.traces.replace(pair);
+
+        // A1:18-19 — greedy test on the values before this update; ties count.
+        let greedy = self.q[pair] == self.max_value(t.state);
+
+        if greedy {
+            // A1:20-27 — credit every traced pair, decay, drop traces below Θ.
+            let q = &mut self.q;
+            self.traces.credit_and_decay(gamma * lambda, trace_threshold, |p, trace| {
+                let change = alpha * td_error * trace;
+                q[p] += change;
+                on_update(p / actions, change);
+            });
+        } else {
+            // A1:29-30 — exploratory action: one-step backup, traces cut.
+            let change = alpha * td_error;
+            self.q[pair] += change;
+            on_update(t.state, change);
+            self.traces.clear();
+        }
+        td_error
+    }
+}
+
+/// The largest of `values`.
+pub(crate) fn max_value(values: &[f64]) -> f64 {
+    // A plain comparison, not `f64::max`: values are never NaN, and this
+    // compiles to `maxsd` without NaN handling in the hottest loop.
+    values.iter().fold(f64::NEG_INFINITY, |best, &q| if q > best { q } else { best })
+}

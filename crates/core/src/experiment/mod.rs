@@ -1,0 +1,311 @@
+//! Experiments: cells of resolved settings, each run many times in parallel.
+//!
+//! A cell's runs are split into fixed chunks of [`CHUNK_RUNS`] runs. Chunks run
+//! in parallel (rayon); each folds its runs into its statistics in run order,
+//! and the chunks are merged in chunk order. The grouping never depends on the
+//! thread count, so neither do the bits of any result.
+
+mod record;
+mod spec;
+
+pub use record::{CellStats, ContinuingRecorder, EpisodicRecorder, MetricNames, STATE_METRICS, bin_count};
+pub use spec::{
+    CellSpec, ControlSpec, EnvironmentSpec, Horizon, MAX_CURVE_POINTS, MAX_REWARD_SCALE, MAX_STATE_ACTION_PAIRS,
+    PolicyKind, PolicySpec,
+};
+
+use std::ops::Range;
+
+use rayon::prelude::*;
+
+use crate::agent::QLambda;
+use crate::control::{ExplorationControl, Fixed, RecGlobal, RecLocal};
+use crate::env::{ContinuousEnvironment, CrawlingRobot, Environment, MountainCar, Tabular, TwoGoalMountainCar};
+use crate::policy::{EpsilonGreedy, MaxBoltzmann, Policy, Softmax, VdbeSoftmax};
+use crate::run::{Learner, run_rng};
+use crate::stats::{RunningStats, T_975_MAX};
+
+/// Runs per chunk: the unit of parallel work and of merging.
+pub const CHUNK_RUNS: u64 = 8;
+
+/// The statistics of runs `runs` of `cell`, in an experiment seeded `seed`.
+///
+/// `on_run_done` is called after each run (from any thread), for progress.
+///
+/// `cell` must be [validated](CellSpec::validated). A run whose learned
+/// numbers or rewards stop being finite, or statistics over the runs that
+/// overflow, give a [`NumericalError`], never non-finite numbers in `Ok`.
+///
+/// ```
+/// use rec_lambda::agent::QLambdaParams;
+/// use rec_lambda::control::RecParams;
+/// use rec_lambda::experiment::*;
+/// use rec_lambda::policy::ParameterScale;
+///
+/// let cell = CellSpec {
+///     environment: EnvironmentSpec::Crawler { reward_noise_sd: 1.0 },
+///     agent: QLambdaParams::new(1.0, 0.95, 0.9)?,
+///     policy: PolicySpec::new(PolicyKind::Egreedy),
+///     control: ControlSpec::RecLocal(RecParams::defaults(ParameterScale::Linear, 1.0)),
+///     horizon: Horizon::Steps { steps: 5000 },
+///     curve_bin: 100,
+/// };
+/// let stats = run_cell(&cell, 1, 0..16, &|_| {})?;
+/// assert_eq!(stats.runs(), 16);
+/// assert_eq!(stats.curve.len(), 50); // 5000 steps in bins of 100
+/// assert!(stats.summary[0].mean() > 0.5); // average reward per step (random: 0)
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn run_cell(
+    cell: &CellSpec,
+    seed: u64,
+    runs: Range<u64>,
+    on_run_done: &(dyn Fn(u64) + Sync),
+) -> Result<CellStats, NumericalError> {
+    let chunks: Vec<Range<u64>> =
+        runs.clone().step_by(CHUNK_RUNS as usize).map(|start| start..(start + CHUNK_RUNS).min(runs.end)).collect();
+    fold(run_ranges(cell, seed, &chunks, on_run_done)?, runs)
+        .map(|total| total.unwrap_or_else(|| CellStats::new(&metric_names(cell), bins(cell), 0)))
+}
+
+/// The statistics of chunks `chunks` of a cell with `runs` runs, one
+/// [`CellStats`] per chunk (chunk `k` is runs `k·CHUNK_RUNS ..`), unmerged:
+/// the unit that shards and resumed sweeps store. [`fold`] merges them.
+pub fn run_chunks(
+    cell: &CellSpec,
+    seed: u64,
+    runs: u64,
+    chunks: Range<usize>,
+    on_run_done: &(dyn Fn(u64) + Sync),
+) -> Result<Vec<CellStats>, NumericalError> {
+    let ranges: Vec<Range<u64>> =
+        chunks.map(|k| (k as u64 * CHUNK_RUNS)..((k as u64 + 1) * CHUNK_RUNS).min(runs)).collect();
+    run_ranges(cell, seed, &ranges, on_run_done)
+}
+
+/// Runs each range of runs as one chunk, in parallel; results in range order.
+fn run_ranges(
+    cell: &CellSpec,
+    seed: u64,
+    ranges: &[Range<u64>],
+    on_run_done: &(dyn Fn(u64) + Sync),
+) -> Result<Vec<CellStats>, NumericalError> {
+    let key = cell.key();
+    let names = metric_names(cell);
+    ranges.par_iter().map(|runs| Job { cell, seed, key, runs: runs.clone(), on_run_done }.run(&names)).collect()
+}
+
+/// Merges chunk statistics in the order given (always the chunk order, so
+/// the sums are the same whichever thread or machine computed a chunk), and
+/// checks that the totals over `runs` are finite. `None` for no chunks.
+pub fn fold(
+    chunks: impl IntoIterator<Item = CellStats>,
+    runs: Range<u64>,
+) -> Result<Option<CellStats>, NumericalError> {
+    let mut chunks = chunks.into_iter();
+    let Some(mut total) = chunks.next() else { return Ok(None) };
+    for chunk in chunks {
+        total.merge(&chunk);
+    }
+    // Merging can overflow what each chunk kept finite; the 95% interval is
+    // what the summary reports besides mean and standard error, and it lies
+    // within mean ± T_975_MAX·sem whatever the number of runs.
+    let ci_finite = |m: &RunningStats| {
+        let half = T_975_MAX * m.sem();
+        m.count() < 2 || ((m.mean() - half).is_finite() && (m.mean() + half).is_finite())
+    };
+    if !(stats_finite(&total) && total.summary.iter().all(ci_finite)) {
+        return Err(NumericalError { runs, what: "statistics over runs (a mean, variance or confidence interval)" });
+    }
+    Ok(Some(total))
+}
+
+/// FNV-1a, the stable 64-bit hash behind cell keys and configuration hashes:
+/// the same bytes give the same key on every platform and in every version.
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &byte| (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
+/// Numbers that stopped being finite: what a run learned or earned, or the
+/// statistics over runs. No validated cell is known to cause one (its rewards
+/// are bounded by [`MAX_REWARD_SCALE`]); a cell that does is stopped, not
+/// averaged in.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{} produced non-finite {what}; no results are written", describe_runs(runs))]
+pub struct NumericalError {
+    /// The runs concerned: one run, or all of them when only the statistics
+    /// over them overflowed.
+    pub runs: Range<u64>,
+    /// What was not finite.
+    pub what: &'static str,
+}
+
+fn describe_runs(runs: &Range<u64>) -> String {
+    if runs.end == runs.start + 1 { format!("run {}", runs.start) } else { format!("runs {runs:?}") }
+}
+
+/// Checks that every number `learner` has learned is finite: the action
+/// values Q(s,a), the control's μ, σ and ρ̄, the policy's ε(s). `run` is the
+/// run index the error names. [`run_cell`] calls it after every run.
+///
+/// ```
+/// use rec_lambda::agent::{QLambda, QLambdaParams};
+/// use rec_lambda::control::Fixed;
+/// use rec_lambda::experiment::check_learner;
+/// use rec_lambda::policy::EpsilonGreedy;
+/// use rec_lambda::run::Learner;
+///
+/// let learner = Learner::new(QLambda::new(2, 2, QLambdaParams::new(0.5, 0.9, 0.8)?), EpsilonGreedy::new(2), Fixed::new(0.1));
+/// assert_eq!(check_learner(&learner, 3), Ok(()));
+/// # Ok::<(), rec_lambda::ParameterError>(())
+/// ```
+pub fn check_learner<P: Policy, C: ExplorationControl>(
+    learner: &Learner<P, C>,
+    run: u64,
+) -> Result<(), NumericalError> {
+    let fail = |what| Err(NumericalError { runs: run..run + 1, what });
+    if !learner.agent.table().iter().all(|q| q.is_finite()) {
+        return fail("action values Q(s,a)");
+    }
+    if !learner.control.is_finite() {
+        return fail("REC parameters (μ, σ or ρ̄)");
+    }
+    if !learner.policy.is_finite() {
+        return fail("VDBE exploration rates ε(s)");
+    }
+    Ok(())
+}
+
+/// Whether every recorded mean and variance is finite (a variance needs two
+/// runs; the standard error then is finite too).
+fn stats_finite(stats: &CellStats) -> bool {
+    let finite = |m: &RunningStats| m.mean().is_finite() && (m.count() < 2 || m.variance().is_finite());
+    let curve = stats.curve.iter().chain(&stats.states).flatten();
+    stats.summary.iter().chain(curve).filter(|m| m.count() > 0).all(finite)
+}
+
+/// The metrics `cell` records.
+pub fn metric_names(cell: &CellSpec) -> MetricNames {
+    match cell.horizon {
+        Horizon::Steps { .. } => MetricNames::continuing(),
+        Horizon::Episodes { .. } => MetricNames::episodic(environment_goal_names(&cell.environment)),
+    }
+}
+
+fn environment_goal_names(spec: &EnvironmentSpec) -> &'static [&'static str] {
+    match spec {
+        EnvironmentSpec::Crawler { .. } => CrawlingRobot::new(0.0).goal_names(),
+        EnvironmentSpec::MountainCar { .. } => MountainCar::new().goal_names(),
+        EnvironmentSpec::TwoGoalMountainCar { .. } => &TwoGoalMountainCar::GOAL_NAMES,
+    }
+}
+
+fn bins(cell: &CellSpec) -> usize {
+    match cell.horizon {
+        Horizon::Steps { steps } => bin_count(steps, cell.curve_bin),
+        Horizon::Episodes { episodes, .. } => bin_count(episodes, cell.curve_bin),
+    }
+}
+
+/// A chunk of runs of one cell. Its methods pick the concrete environment,
+/// policy and control types, one `match` each, so that [`Job::simulate`] is
+/// compiled once per combination and its loop has no dynamic dispatch.
+struct Job<'a> {
+    cell: &'a CellSpec,
+    seed: u64,
+    key: u64,
+    runs: Range<u64>,
+    on_run_done: &'a (dyn Fn(u64) + Sync),
+}
+
+impl Job<'_> {
+    fn run(&self, names: &MetricNames) -> Result<CellStats, NumericalError> {
+        match self.cell.environment {
+            EnvironmentSpec::Crawler { reward_noise_sd } => self.with_env(CrawlingRobot::new(reward_noise_sd), names),
+            EnvironmentSpec::MountainCar { bins } => {
+                self.with_env(Tabular::grid(MountainCar::new(), &bins).expect("bins are validated"), names)
+            }
+            EnvironmentSpec::TwoGoalMountainCar { bins, ref settings } => {
+                let car = TwoGoalMountainCar::new(settings.clone()).expect("settings are validated");
+                self.with_env(Tabular::grid(car, &bins).expect("bins are validated"), names)
+            }
+        }
+    }
+
+    fn with_env<E: Environment + Clone>(&self, env: E, names: &MetricNames) -> Result<CellStats, NumericalError> {
+        let (states, actions) = (env.num_states(), env.num_actions());
+        let temperature = self.cell.policy.boltzmann_temperature;
+        match self.cell.policy.kind {
+            PolicyKind::Egreedy => self.with_policy(env, || EpsilonGreedy::new(actions), names),
+            PolicyKind::Softmax => self.with_policy(env, || Softmax::new(actions), names),
+            PolicyKind::Mbe => self.with_policy(env, || MaxBoltzmann::new(actions, temperature), names),
+            PolicyKind::VdbeSoftmax => self.with_policy(env, || VdbeSoftmax::new(states, actions, temperature), names),
+        }
+    }
+
+    fn with_policy<E: Environment + Clone, P: Policy>(
+        &self,
+        env: E,
+        policy: impl Fn() -> P,
+        names: &MetricNames,
+    ) -> Result<CellStats, NumericalError> {
+        let states = env.num_states();
+        let scale = self.cell.policy.kind.scale();
+        match self.cell.control {
+            ControlSpec::Fixed { value } => self.simulate(env, policy, || Fixed::new(value), names),
+            ControlSpec::RecLocal(rec) => self.simulate(env, policy, || RecLocal::new(states, scale, rec), names),
+            ControlSpec::RecGlobal(rec) => self.simulate(env, policy, || RecGlobal::new(scale, rec), names),
+        }
+    }
+
+    fn simulate<E: Environment + Clone, P: Policy, C: ExplorationControl>(
+        &self,
+        env: E,
+        policy: impl Fn() -> P,
+        control: impl Fn() -> C,
+        names: &MetricNames,
+    ) -> Result<CellStats, NumericalError> {
+        let cell = self.cell;
+        let mut stats = CellStats::new(names, bins(cell), env.num_states());
+        for run in self.runs.clone() {
+            let mut rng = run_rng(self.seed, self.key, run);
+            let mut env = env.clone();
+            let agent = QLambda::new(env.num_states(), env.num_actions(), cell.agent);
+            let mut learner = Learner::new(agent, policy(), control());
+            match cell.horizon {
+                Horizon::Steps { steps } => {
+                    let mut recorder = ContinuingRecorder::new(steps, cell.curve_bin);
+                    learner.run_continuing(&mut env, steps, &mut rng, |t, r| recorder.reward(t, r, &mut stats));
+                    recorder.finish(&mut stats);
+                }
+                Horizon::Episodes { episodes, max_steps } => {
+                    let mut recorder = EpisodicRecorder::new(episodes, cell.curve_bin, env.goal_names().len());
+                    for i in 0..episodes {
+                        let episode = learner.run_episode(&mut env, max_steps, &mut rng);
+                        recorder.episode(i, &episode, &mut stats);
+                    }
+                    recorder.finish(&mut stats);
+                }
+            }
+            check_learner(&learner, run)?;
+            if !stats_finite(&stats) {
+                return Err(NumericalError { runs: run..run + 1, what: "rewards or statistics over runs" });
+            }
+            record_states(&learner, &mut stats);
+            (self.on_run_done)(run);
+        }
+        Ok(stats)
+    }
+}
+
+/// Adds the end-of-run per-state values of `learner` (see [`STATE_METRICS`]).
+fn record_states<P: Policy, C: ExplorationControl>(learner: &Learner<P, C>, stats: &mut CellStats) {
+    for (state, metrics) in stats.states.iter_mut().enumerate() {
+        if let Some(mu) = learner.control.learned_mean(state) {
+            metrics[0].push(mu);
+        }
+        if let Some(epsilon) = learner.policy.exploration_rate(state) {
+            metrics[1].push(epsilon);
+        }
+    }
+}

@@ -1,0 +1,182 @@
+//! What a cell measures: per-run summary metrics and binned learning curves,
+//! aggregated over runs online.
+
+use crate::run::{Episode, EpisodeEnd};
+use crate::stats::RunningStats;
+
+/// Names of the metrics of one cell, in column order.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct MetricNames {
+    /// Summary metrics: one value per run. The first is `mean`.
+    pub summary: Vec<String>,
+    /// Curve metrics: one value per run and bin. The first is `mean`.
+    pub curve: Vec<String>,
+    /// Per-state metrics at the end of a run: [`STATE_METRICS`].
+    pub state: Vec<String>,
+}
+
+/// What is recorded per state at the end of each run: REC-local's learned
+/// mean μ(s) (θ space) and VDBE-Softmax's ε(s). A cell records those its
+/// control and policy have.
+pub const STATE_METRICS: [&str; 2] = ["mu", "epsilon"];
+
+impl MetricNames {
+    /// A continuing task: `mean` is the average reward per step.
+    pub fn continuing() -> Self {
+        Self { summary: vec!["mean".into()], curve: vec!["mean".into()], state: state_metrics() }
+    }
+
+    /// An episodic task with the given goals: `mean` is the mean return per
+    /// episode, then each goal's rate, the timeout rate, and (summary only)
+    /// the mean episode length.
+    pub fn episodic(goal_names: &[&str]) -> Self {
+        let mut curve = vec!["mean".to_string()];
+        curve.extend(goal_names.iter().map(|g| format!("{g}_rate")));
+        curve.push("timeout_rate".into());
+        let mut summary = curve.clone();
+        summary.push("mean_episode_length".into());
+        Self { summary, curve, state: state_metrics() }
+    }
+}
+
+fn state_metrics() -> Vec<String> {
+    STATE_METRICS.map(String::from).to_vec()
+}
+
+/// Summary and curve statistics over a set of runs.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct CellStats {
+    /// Per summary metric.
+    pub summary: Vec<RunningStats>,
+    /// Per bin, per curve metric.
+    pub curve: Vec<Vec<RunningStats>>,
+    /// Per state, per state metric, at the end of the runs.
+    pub states: Vec<Vec<RunningStats>>,
+    /// Agent steps taken by these runs.
+    pub agent_steps: u64,
+}
+
+impl CellStats {
+    /// Empty statistics for `names`, `bins` curve bins and `states` states.
+    pub fn new(names: &MetricNames, bins: usize, states: usize) -> Self {
+        Self {
+            states: vec![vec![RunningStats::default(); names.state.len()]; states],
+            summary: vec![RunningStats::default(); names.summary.len()],
+            curve: vec![vec![RunningStats::default(); names.curve.len()]; bins],
+            agent_steps: 0,
+        }
+    }
+
+    /// Number of runs recorded.
+    pub fn runs(&self) -> u64 {
+        self.summary.first().map_or(0, RunningStats::count)
+    }
+
+    /// Adds `other`'s runs after this one's.
+    pub fn merge(&mut self, other: &CellStats) {
+        merge_all(&mut self.summary, &other.summary);
+        self.agent_steps += other.agent_steps;
+        for (mine, theirs) in self.curve.iter_mut().zip(&other.curve).chain(self.states.iter_mut().zip(&other.states)) {
+            merge_all(mine, theirs);
+        }
+    }
+}
+
+fn merge_all(into: &mut [RunningStats], from: &[RunningStats]) {
+    for (a, b) in into.iter_mut().zip(from) {
+        a.merge(b);
+    }
+}
+
+/// Number of bins of width `bin` covering `len` steps or episodes; the last
+/// bin may be shorter.
+pub fn bin_count(len: u64, bin: u64) -> usize {
+    len.div_ceil(bin) as usize
+}
+
+/// Records one continuing run: the mean reward per step, overall and per bin.
+#[derive(Debug)]
+pub struct ContinuingRecorder {
+    steps: u64,
+    bin: u64,
+    total: f64,
+    bin_total: f64,
+    /// Steps until the current bin is full: a countdown, not a `%` per step.
+    bin_left: u64,
+}
+
+impl ContinuingRecorder {
+    /// For a run of `steps` steps and bins of `bin` steps.
+    pub fn new(steps: u64, bin: u64) -> Self {
+        Self { steps, bin, total: 0.0, bin_total: 0.0, bin_left: bin.min(steps) }
+    }
+
+    /// The reward of step `t`; closes a bin into `stats` when it is full.
+    pub fn reward(&mut self, t: u64, reward: f64, stats: &mut CellStats) {
+        self.total += reward;
+        self.bin_total += reward;
+        self.bin_left -= 1;
+        if self.bin_left == 0 {
+            let start = t / self.bin * self.bin;
+            let width = t + 1 - start;
+            stats.curve[(t / self.bin) as usize][0].push(self.bin_total / width as f64);
+            self.bin_total = 0.0;
+            self.bin_left = self.bin.min(self.steps - (t + 1));
+        }
+    }
+
+    /// Closes the run.
+    pub fn finish(self, stats: &mut CellStats) {
+        stats.summary[0].push(self.total / self.steps as f64);
+        stats.agent_steps += self.steps;
+    }
+}
+
+/// Records one episodic run: return, outcome rates and length, overall and
+/// per bin of episodes.
+#[derive(Debug)]
+pub struct EpisodicRecorder {
+    episodes: u64,
+    bin: u64,
+    goals: usize,
+    /// Sums over the run, in summary-metric order.
+    run_sums: Vec<f64>,
+    /// Sums over the current bin, in curve-metric order.
+    bin_sums: Vec<f64>,
+}
+
+impl EpisodicRecorder {
+    /// For a run of `episodes` episodes, bins of `bin` episodes, `goals` goals.
+    pub fn new(episodes: u64, bin: u64, goals: usize) -> Self {
+        Self { episodes, bin, goals, run_sums: vec![0.0; goals + 3], bin_sums: vec![0.0; goals + 2] }
+    }
+
+    /// Episode `i` ended; closes a bin into `stats` when it is full.
+    pub fn episode(&mut self, i: u64, episode: &Episode, stats: &mut CellStats) {
+        let outcome = match episode.end {
+            EpisodeEnd::Goal(g) => 1 + g,
+            EpisodeEnd::StepLimit => 1 + self.goals,
+        };
+        for sums in [&mut self.run_sums, &mut self.bin_sums] {
+            sums[0] += episode.episode_return;
+            sums[outcome] += 1.0;
+        }
+        self.run_sums[self.goals + 2] += episode.length as f64;
+        stats.agent_steps += episode.length;
+        let end = i + 1;
+        if end.is_multiple_of(self.bin) || end == self.episodes {
+            let width = ((end - 1) % self.bin + 1) as f64;
+            for (stat, sum) in stats.curve[(i / self.bin) as usize].iter_mut().zip(&mut self.bin_sums) {
+                stat.push(*sum / width);
+                *sum = 0.0;
+            }
+        }
+    }
+
+    /// Closes the run.
+    pub fn finish(self, stats: &mut CellStats) {
+        for (stat, sum) in stats.summary.iter_mut().zip(&self.run_sums) {
+            stat.push(sum / self.episodes as f64);
+        }
+    }
+}

@@ -1,0 +1,69 @@
+//! # rec-lambda
+//!
+//! Tabular Q(λ) with replacing eligibility traces, four exploration policies,
+//! and REINFORCE exploration control (REC), which learns a policy's
+//! exploration parameter while the agent learns — after Tokic, Schwenker &
+//! Palm, "Meta-Learning of Exploration and Exploitation Parameters with
+//! Replacing Eligibility Traces".
+//!
+//! ## Architecture
+//!
+//! The crate is built from small traits and the concrete types that implement
+//! them, one job each, leaves first:
+//!
+//! | module | job |
+//! |---|---|
+//! | [`env`](mod@env) | [`Environment`](env::Environment): a tabular task (states and actions as indices); the crawling robot, the mountain cars and the state encoder that makes them tabular |
+//! | [`agent`] | [`QLambda`](agent::QLambda): action values and the sparse trace list, Algorithm 1 lines 14-31 |
+//! | [`policy`] | [`Policy`](policy::Policy): ε-Greedy, Softmax, Max-Boltzmann, VDBE-Softmax |
+//! | [`control`] | [`ExplorationControl`](control::ExplorationControl): fixed, REC-local, REC-global, on the policy-agnostic [`GaussianReinforce`](control::GaussianReinforce) |
+//! | [`run`] | [`Learner`](run::Learner): one agent-environment loop; the per-run generator |
+//! | [`experiment`] | cells of resolved settings, run in parallel, reproducibly |
+//! | [`stats`] | mean, standard error and 95% interval over runs |
+//! | [`config`] | experiment files (TOML) and their sweep axes, into cells |
+//! | [`output`] | `summary.csv`, `curves.csv`, `states.csv`, `manifest.json`; the per-cell parts that let sweeps resume and shards merge |
+//! | [`report`] | results files read back; figures; the paper's claims checked; `report.md` |
+//!
+//! The algorithmic core (`env` to `experiment`) knows nothing about files;
+//! `config`, `output` and `report` are the front-end layer the `rec-lambda`
+//! binary uses (its subcommands live in `src/cli/`, one module each).
+//!
+//! ## Reproducibility
+//!
+//! Every random draw of a run comes from one generator
+//! ([`run::run_rng`]) seeded from the experiment seed, the cell's key (a hash
+//! of its settings) and the run index, nothing else. Runs are aggregated in a
+//! fixed order, so results are bit-identical for any number of threads, any
+//! split into shards, and after any resume. (`exp` and `cos` come from the
+//! platform's libm, so another operating system may differ in the last bit.)
+//!
+//! ## Example
+//!
+//! ```
+//! use rec_lambda::agent::{QLambda, QLambdaParams};
+//! use rec_lambda::control::{RecLocal, RecParams};
+//! use rec_lambda::env::CrawlingRobot;
+//! use rec_lambda::policy::{ParameterScale, VdbeSoftmax};
+//! use rec_lambda::run::{run_rng, Learner};
+//!
+//! let mut rng = run_rng(1, 0, 0);
+//! let mut robot = CrawlingRobot::new(1.0);
+//! let agent = QLambda::new(25, 4, QLambdaParams::new(1.0, 0.95, 0.9)?);
+//! let rec = RecLocal::new(25, ParameterScale::Log, RecParams::defaults(ParameterScale::Log, 1.0));
+//! let mut learner = Learner::new(agent, VdbeSoftmax::new(25, 4, 1.0), rec);
+//! let mut total = 0.0;
+//! learner.run_continuing(&mut robot, 5000, &mut rng, |_, r| total += r);
+//! println!("average reward per step: {}", total / 5000.0);
+//! # Ok::<(), rec_lambda::ParameterError>(())
+//! ```
+
+pub mod agent;
+pub mod control;
+pub mod env;
+mod error;
+pub mod experiment;
+pub mod policy;
+pub mod run;
+pub mod stats;
+
+pub use error::ParameterError;

@@ -1,0 +1,98 @@
+//! Sampling helpers shared by the policies. None of them allocates: weights go
+//! into a scratch buffer the policy owns.
+
+use rand::{Rng, RngExt};
+
+/// A greedy action, ties broken uniformly at random among `A*(s)` (Eq. 4).
+/// Draws a random number only when there is a tie.
+pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
+    let (mut best, mut best_action, mut ties) = (f64::NEG_INFINITY, 0, 0);
+    for (a, &q) in values.iter().enumerate() {
+        if q > best {
+            (best, best_action, ties) = (q, a, 1);
+        } else if q == best {
+            ties += 1;
+        }
+    }
+    // No tie; or no value compares at all (every one NaN): then action 0, and
+    // the run's finiteness check reports the NaN rather than a panic here.
+    if ties <= 1 {
+        return best_action;
+    }
+    let k = rng.random_range(0..ties);
+    values.iter().enumerate().filter(|&(_, &q)| q == best).nth(k).map(|(a, _)| a).expect("k < ties")
+}
+
+/// Boltzmann weights `exp((Q(s,a) − max Q)/τ)` (Eq. 5, shifted by the max so
+/// no weight overflows and the greedy one is exactly 1). Returns their sum,
+/// which is ≥ 1 and finite for any finite values and τ > 0.
+pub(super) fn boltzmann_weights(values: &[f64], temperature: f64, weights: &mut [f64]) -> f64 {
+    let best = crate::agent::max_value(values);
+    let mut sum = 0.0;
+    for (w, &q) in weights.iter_mut().zip(values) {
+        // exp(0) = 1 exactly: the greedy actions need no call to exp.
+        *w = if q == best { 1.0 } else { ((q - best) / temperature).exp() };
+        sum += *w;
+    }
+    sum
+}
+
+/// Boltzmann weights over the values scaled to [−1, 1]:
+/// `2·(Q − min)/(max − min) − 1`, all equal when `max == min` (MODEL.md §2).
+pub(super) fn scaled_boltzmann_weights(values: &[f64], temperature: f64, weights: &mut [f64]) -> f64 {
+    // Halved before subtracting, so max − min cannot overflow for finite
+    // values; halving is exact (but for subnormals), so the ratio has the
+    // same bits as the unhalved formula whenever that one is finite.
+    let best = crate::agent::max_value(values) / 2.0;
+    let worst = values.iter().copied().fold(f64::INFINITY, f64::min) / 2.0;
+    let range = best - worst;
+    if range == 0.0 {
+        weights.fill(1.0);
+        return weights.len() as f64;
+    }
+    let mut sum = 0.0;
+    for (w, &q) in weights.iter_mut().zip(values) {
+        let half = q / 2.0;
+        // Shifted by the scaled maximum, 1, as in `boltzmann_weights`.
+        *w = if half == best {
+            1.0
+        } else {
+            let scaled = 2.0 * (half - worst) / range - 1.0;
+            ((scaled - 1.0) / temperature).exp()
+        };
+        sum += *w;
+    }
+    sum
+}
+
+/// Draws an index with probability `weights[i] / sum`.
+pub(super) fn sample<R: Rng + ?Sized>(weights: &[f64], sum: f64, rng: &mut R) -> usize {
+    let mut u = rng.random::<f64>() * sum;
+    for (a, &w) in weights.iter().enumerate() {
+        if u < w {
+            return a;
+        }
+        u -= w;
+    }
+    // Rounding can leave u a hair above the last weight: that mass is the
+    // last action's.
+    weights.iter().rposition(|&w| w > 0.0).unwrap_or(weights.len() - 1)
+}
+
+/// Normalises weights into probabilities.
+pub(super) fn normalise(weights: &mut [f64], sum: f64) {
+    for w in weights {
+        *w /= sum;
+    }
+}
+
+/// Mixes an exploring distribution already in `out` with the greedy one:
+/// `π = ε·explore + (1 − ε)·greedy`.
+pub(super) fn mix_with_greedy(values: &[f64], epsilon: f64, out: &mut [f64]) {
+    let best = crate::agent::max_value(values);
+    let ties = values.iter().filter(|&&q| q == best).count() as f64;
+    for (p, &q) in out.iter_mut().zip(values) {
+        let greedy = if q == best { 1.0 / ties } else { 0.0 };
+        *p = epsilon * *p + (1.0 - epsilon) * greedy;
+    }
+}

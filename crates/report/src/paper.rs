@@ -1,0 +1,455 @@
+//! The paper's two figures, redrawn from a `reproduce` results directory,
+//! and the report that checks its claims.
+//!
+//! A reproduction directory holds `rec/` (the paper's experiment),
+//! `fixed-<policy>/` (the same task under fixed parameters, beyond the paper),
+//! and gets `figures/` and `report.md`. Everything here reads only those
+//! files, so `rec-lambda plot DIR` redraws the same bytes at any time.
+
+use std::fmt::Write as _;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use crate::claims::{self, Claim, Point, Verdict, compare, significant};
+use crate::plot::{Band, HeatMapLabels, LineFigure, PlotError, heatmap};
+use crate::results::{ResultsError, ResultsTable};
+
+/// Which of the paper's figures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Paper {
+    /// Figure 2: the crawling robot, REC-local.
+    Figure2,
+    /// Figure 3: the two-goal mountain car, REC-global.
+    Figure3,
+}
+
+impl Paper {
+    /// The results subdirectory name: `fig2` or `fig3`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Paper::Figure2 => "fig2",
+            Paper::Figure3 => "fig3",
+        }
+    }
+
+    /// The experiment name in `rec/manifest.json`, by which `plot` recognises a directory.
+    pub fn experiment_name(self) -> &'static str {
+        match self {
+            Paper::Figure2 => "crawler",
+            Paper::Figure3 => "mountain-car-two-goals",
+        }
+    }
+
+    /// The figure named `fig2` or `fig3`.
+    pub fn from_name(name: &str) -> Option<Paper> {
+        [Paper::Figure2, Paper::Figure3].into_iter().find(|p| p.name() == name)
+    }
+
+    fn title(self) -> &'static str {
+        match self {
+            Paper::Figure2 => "Crawling robot (Figure 2)",
+            Paper::Figure3 => "Two-goal mountain car (Figure 3)",
+        }
+    }
+}
+
+/// A problem reading results or drawing.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    /// Reading a results file.
+    #[error(transparent)]
+    Results(#[from] ResultsError),
+    /// Drawing a figure.
+    #[error(transparent)]
+    Plot(#[from] PlotError),
+    /// Writing the report.
+    #[error("cannot write {path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+}
+
+/// A drawn figure, for the report.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    /// The PNG, relative to the reproduction directory.
+    pub png: String,
+    /// What it shows.
+    pub caption: String,
+}
+
+/// The fixed-parameter grids (value space) of the beyond-the-paper sweeps, per policy (our choice).
+pub fn fixed_values(policy: &str) -> &'static [f64] {
+    match policy {
+        "softmax" => &[0.1, 1.0, 5.0, 10.0, 50.0],
+        "vdbe-softmax" => &[0.01, 0.1, 1.0, 10.0, 100.0],
+        _ => &[0.01, 0.05, 0.1, 0.2, 0.5],
+    }
+}
+
+/// The parameter a policy's fixed value is, for labels.
+fn parameter_name(policy: &str) -> &'static str {
+    match policy {
+        "softmax" => "τ",
+        "vdbe-softmax" => "φ",
+        _ => "ε",
+    }
+}
+
+/// The policies of the paper, in its order.
+pub const POLICIES: [&str; 4] = ["egreedy", "softmax", "mbe", "vdbe-softmax"];
+
+/// Draws every figure of `paper` from `dir` into `dir/figures/`.
+pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError> {
+    let rec = dir.join("rec");
+    let summary = ResultsTable::summary(&rec)?;
+    let curves = ResultsTable::curves(&rec)?;
+    let runs = summary.number(0, "runs")? as u64;
+    let lambdas = summary.distinct("lambda")?;
+    let figures_dir = dir.join("figures");
+    let mut figures = Vec::new();
+    let mut draw = |figure: LineFigure, table: &ResultsTable, stem: &str, caption: String| -> Result<(), ReportError> {
+        figure.draw(table, &figures_dir.join(stem))?;
+        figures.push(Figure { png: format!("figures/{stem}.png"), caption });
+        Ok(())
+    };
+    let (first_lambda, last_lambda) = (lambdas[0].clone(), lambdas[lambdas.len() - 1].clone());
+    match paper {
+        Paper::Figure2 => {
+            let title = format!("Crawling robot, REC-local: average reward per step ({runs} runs, 95% CI bands)");
+            let figure = LineFigure::new("lambda", "mean")
+                .series("policy")
+                .panels("alpha")
+                .title(&title)
+                .x_label("λ (trace decay)")
+                .y_label("average reward per step (encoder ticks)");
+            draw(
+                figure,
+                &summary,
+                "fig2-reward-vs-lambda",
+                "Figure 2: average reward per step against λ, one panel per α.".into(),
+            )?;
+            for lambda in [&first_lambda, &last_lambda] {
+                let title = format!("Crawling robot, REC-local, λ = {lambda}: learning curves ({runs} runs)");
+                let figure = LineFigure::new("end", "mean")
+                    .series("policy")
+                    .panels("alpha")
+                    .filter("lambda", lambda)
+                    .band(Band::sem_of("mean", crate::plot::Runs::Count(runs)))
+                    .title(&title)
+                    .x_label("step")
+                    .y_label("reward per step, bins of 100 steps");
+                draw(
+                    figure,
+                    &curves,
+                    &format!("fig2-curves-lambda-{lambda}"),
+                    format!("Learning curves at λ = {lambda}."),
+                )?;
+            }
+        }
+        Paper::Figure3 => {
+            let metrics = [
+                ("mean", "mean return per episode", "return"),
+                ("right_goal_rate", "fraction of episodes ending at the right goal", "right-goal"),
+                ("left_goal_rate", "fraction of episodes ending at the left goal", "left-goal"),
+            ];
+            for (metric, label, stem) in metrics {
+                let title = format!("Two-goal car, REC-global: {stem} ({runs} runs)");
+                let figure = LineFigure::new("lambda", metric)
+                    .series("policy")
+                    .title(&title)
+                    .x_label("λ (trace decay)")
+                    .y_label(label);
+                let caption = format!("Figure 3: {label} against λ, with 95% confidence bands.");
+                draw(figure, &summary, &format!("fig3-{stem}-vs-lambda"), caption)?;
+            }
+            for lambda in [&first_lambda, &last_lambda] {
+                let title = format!("Two-goal car, REC-global, λ = {lambda}: learning ({runs} runs)");
+                let figure = LineFigure::new("end", "mean")
+                    .series("policy")
+                    .filter("lambda", lambda)
+                    .band(Band::sem_of("mean", crate::plot::Runs::Count(runs)))
+                    .title(&title)
+                    .x_label("episode")
+                    .y_label("return per episode");
+                draw(
+                    figure,
+                    &curves,
+                    &format!("fig3-curves-lambda-{lambda}"),
+                    format!("Learning curves at λ = {lambda}."),
+                )?;
+            }
+        }
+    }
+    for policy in POLICIES {
+        let fixed_dir = dir.join(format!("fixed-{policy}"));
+        if !fixed_dir.join("summary.csv").exists() {
+            continue;
+        }
+        let fixed = ResultsTable::summary(&fixed_dir)?;
+        let fixed_runs = fixed.number(0, "runs")? as u64;
+        let task = if paper == Paper::Figure2 { "Crawling robot" } else { "Two-goal car" };
+        let title = format!("{task}, {policy}, fixed {} ({fixed_runs} runs)", parameter_name(policy));
+        let mut figure = LineFigure::new("lambda", "mean")
+            .series("value")
+            .title(&title)
+            .x_label("λ (trace decay)")
+            .y_label(if paper == Paper::Figure2 { "average reward per step" } else { "mean return per episode" });
+        if paper == Paper::Figure2 {
+            figure = figure.panels("alpha");
+        }
+        let caption =
+            format!("Beyond the paper: {policy} with a fixed {}, one line per value.", parameter_name(policy));
+        draw(figure, &fixed, &format!("{}-fixed-{policy}", paper.name()), caption)?;
+    }
+    if paper == Paper::Figure2 {
+        figures.extend(draw_heat_maps(dir, &summary, &last_lambda)?);
+    }
+    Ok(figures)
+}
+
+/// μ(s) of every policy and VDBE's ε(s) on the robot's 5 × 5 grid, at α = 1 and the largest λ.
+fn draw_heat_maps(dir: &Path, summary: &ResultsTable, lambda: &str) -> Result<Vec<Figure>, ReportError> {
+    let states = ResultsTable::read(dir.join("rec").join("states.csv"))?;
+    let alpha = summary.distinct("alpha")?.last().cloned().unwrap_or_default();
+    let mut figures = Vec::new();
+    for policy in POLICIES {
+        let rows = states.filter("policy", policy)?.filter("alpha", &alpha)?.filter("lambda", lambda)?;
+        if rows.len() != 25 {
+            continue;
+        }
+        let mu = match parameter_name(policy) {
+            "ε" => "μ(s) of ε",
+            "τ" => "μ(s) of log τ",
+            _ => "μ(s) of log φ",
+        };
+        let mut maps = vec![("mu", mu)];
+        if policy == "vdbe-softmax" {
+            maps.push(("epsilon", "VDBE's ε(s)"));
+        }
+        for (metric, label) in maps {
+            let values: Vec<f64> = (0..25).map(|r| rows.number(r, metric)).collect::<Result<_, _>>()?;
+            let labels = HeatMapLabels {
+                title: format!("{policy}: {label} (α = {alpha}, λ = {lambda})"),
+                value: format!("{label}, mean over runs at the end"),
+                rows: "row (elbow joint; UP decreases)".into(),
+                cols: "column (arm joint; LEFT decreases)".into(),
+            };
+            let stem = format!("fig2-{metric}-{policy}");
+            heatmap(&values, 5, 5, &labels, &dir.join("figures").join(&stem))?;
+            figures.push(Figure {
+                png: format!("figures/{stem}.png"),
+                caption: format!("Heat map: {label} of {policy}."),
+            });
+        }
+    }
+    Ok(figures)
+}
+
+/// REC against the best fixed value chosen in hindsight, per policy, α and λ
+/// of the fixed grid: table rows and a one-line summary.
+fn rec_versus_fixed(dir: &Path, rec: &ResultsTable) -> Result<(Vec<String>, String), ResultsError> {
+    let mut rows = Vec::new();
+    let (mut wins, mut losses, mut ties) = (0, 0, 0);
+    for policy in POLICIES {
+        let fixed_dir = dir.join(format!("fixed-{policy}"));
+        if !fixed_dir.join("summary.csv").exists() {
+            continue;
+        }
+        let fixed = ResultsTable::summary(&fixed_dir)?;
+        for alpha in fixed.distinct("alpha")? {
+            for lambda in fixed.distinct("lambda")? {
+                let here = fixed.filter("alpha", &alpha)?.filter("lambda", &lambda)?;
+                let rec_row = rec.filter("policy", policy)?.filter("alpha", &alpha)?.filter("lambda", &lambda)?;
+                if here.is_empty() || rec_row.is_empty() {
+                    continue;
+                }
+                let point = |t: &ResultsTable, r: usize| -> Result<Point, ResultsError> {
+                    Ok(Point { mean: t.number(r, "mean")?, sem: t.number(r, "sem")? })
+                };
+                let mut best = 0;
+                for r in 1..here.len() {
+                    if here.number(r, "mean")? > here.number(best, "mean")? {
+                        best = r;
+                    }
+                }
+                let (rec_point, best_point) = (point(&rec_row, 0)?, point(&here, best)?);
+                let d = compare(rec_point, best_point);
+                match d.verdict() {
+                    Verdict::Agrees => wins += 1,
+                    Verdict::Disagrees => losses += 1,
+                    Verdict::NotResolved => ties += 1,
+                }
+                let outcome = match d.verdict() {
+                    Verdict::Agrees => "REC better",
+                    Verdict::Disagrees => "fixed better",
+                    Verdict::NotResolved => "no significant difference",
+                };
+                rows.push(format!(
+                    "| {policy} | {alpha} | {lambda} | {rec_point} | {} = {} | {best_point} | {:.1} | {outcome} |",
+                    parameter_name(policy),
+                    here.text(best, "value")?,
+                    d.z()
+                ));
+            }
+        }
+    }
+    let total = wins + losses + ties;
+    let summary = format!(
+        "Of {total} (policy, α, λ) settings, REC beats the best fixed value chosen in hindsight in {wins}, \
+         loses in {losses}, and is within noise in {ties} (z-test, 5%). The best fixed value is picked \
+         after seeing the results, which favours it; REC needs no tuning."
+    );
+    Ok((rows, summary))
+}
+
+/// Checks the claims of `paper` on the results in `dir`.
+pub fn check_claims(dir: &Path, paper: Paper) -> Result<Vec<Claim>, ResultsError> {
+    let rec = ResultsTable::summary(dir.join("rec"))?;
+    match paper {
+        Paper::Figure2 => {
+            let mut all = claims::figure2(&rec)?;
+            let fixed: Vec<ResultsTable> = POLICIES
+                .iter()
+                .map(|p| dir.join(format!("fixed-{p}")))
+                .filter(|d| d.join("summary.csv").exists())
+                .map(ResultsTable::summary)
+                .collect::<Result<_, _>>()?;
+            all.push(claims::robustness(&rec, &fixed)?);
+            Ok(all)
+        }
+        Paper::Figure3 => claims::figure3(&rec),
+    }
+}
+
+/// What `report.md` says about how the results were made; kept in
+/// `setup.json` so that `plot` can write the same report again.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Setup {
+    /// Which figure.
+    pub figure: String,
+    /// The command that made the directory.
+    pub command: String,
+    /// The REC experiment file as run, with its comments (which mark the
+    /// paper's settings and ours).
+    pub experiment_toml: String,
+    /// Settings changed from the file (e.g. the quick profile), as `key = value`.
+    pub overrides: Vec<String>,
+    /// How the fixed-parameter sweeps differ from the REC experiment.
+    pub fixed_note: String,
+}
+
+/// Draws the figures, checks the claims and writes `dir/report.md`.
+pub fn write_report(dir: &Path, paper: Paper, setup: &Setup) -> Result<PathBuf, ReportError> {
+    let figures = draw_figures(dir, paper)?;
+    let claims = check_claims(dir, paper)?;
+    let rec = ResultsTable::summary(dir.join("rec"))?;
+    let manifest = fs::read_to_string(dir.join("rec").join("manifest.json"))
+        .map_err(|source| ReportError::Io { path: dir.join("rec/manifest.json"), source })?;
+    let manifest: serde_json::Value = serde_json::from_str(&manifest).unwrap_or_default();
+
+    let mut md = String::new();
+    let _ = writeln!(md, "# Reproduction report: {}\n", paper.title());
+    let _ = writeln!(
+        md,
+        "Tokic, Schwenker & Palm, *Meta-Learning of Exploration and Exploitation Parameters with Replacing \
+         Eligibility Traces*. Made by `{}` (rec-lambda {}), seed {}, {} runs per cell; the REC experiment \
+         took {:.1} s on {} threads ({:.1} M agent steps/s).\n",
+        setup.command,
+        manifest["crate_version"].as_str().unwrap_or("?"),
+        manifest["seed"],
+        manifest["runs"],
+        manifest["wall_time_seconds"].as_f64().unwrap_or(f64::NAN),
+        manifest["threads"],
+        manifest["agent_steps_per_second"].as_f64().unwrap_or(f64::NAN) / 1e6,
+    );
+    let _ = writeln!(md, "## Verdicts\n");
+    let _ = writeln!(md, "| claim (MODEL.md §6) | verdict |\n|---|---|");
+    for c in &claims {
+        let _ = writeln!(md, "| {} | **{}** |", c.statement, c.verdict);
+    }
+    let _ = writeln!(md, "\n## Setup\n");
+    let _ = writeln!(
+        md,
+        "The experiment file as run; its comments mark the paper's settings and ours (docs/MODEL.md). \
+         Settings not in the file take the defaults of `rec-lambda keys`, also marked paper or ours.\n"
+    );
+    let _ = writeln!(md, "```toml\n{}```\n", setup.experiment_toml);
+    if !setup.overrides.is_empty() {
+        let _ = writeln!(md, "Changed for this run: `{}`.\n", setup.overrides.join("`, `"));
+    }
+    let _ = writeln!(md, "{}\n", setup.fixed_note);
+    let _ = writeln!(md, "## Figures\n");
+    for f in &figures {
+        let _ = writeln!(md, "![{}]({})\n\n*{}*\n", f.caption, f.png, f.caption);
+    }
+    let _ = writeln!(md, "## Numbers\n");
+    let _ = writeln!(md, "{}", numbers_table(&rec, paper)?);
+    let _ = writeln!(md, "## Claims\n");
+    for c in &claims {
+        let _ = writeln!(md, "### {}\n\n*Test:* {}\n", c.statement, c.criterion);
+        for e in &c.evidence {
+            let _ = writeln!(md, "- {e}");
+        }
+        let _ = writeln!(md, "\n**Verdict: {}.**\n", c.verdict);
+    }
+    let (rows, summary) = rec_versus_fixed(dir, &rec)?;
+    if !rows.is_empty() {
+        let _ = writeln!(md, "## Beyond the paper: REC against the best fixed parameter\n\n{summary}\n");
+        let _ = writeln!(
+            md,
+            "| policy | α | λ | REC | best fixed | its result | z | outcome |\n|---|---|---|---|---|---|---|---|"
+        );
+        for r in rows {
+            let _ = writeln!(md, "{r}");
+        }
+        md.push('\n');
+    }
+    let path = dir.join("report.md");
+    fs::write(&path, md).map_err(|source| ReportError::Io { path: path.clone(), source })?;
+    Ok(path)
+}
+
+/// Mean ± standard error per policy (rows) and λ (columns), one table per α.
+fn numbers_table(rec: &ResultsTable, paper: Paper) -> Result<String, ResultsError> {
+    let metrics: &[(&str, &str)] = match paper {
+        Paper::Figure2 => &[("mean", "average reward per step")],
+        Paper::Figure3 => &[
+            ("mean", "mean return per episode"),
+            ("right_goal_rate", "right-goal rate"),
+            ("left_goal_rate", "left-goal rate"),
+            ("timeout_rate", "step-limit rate"),
+        ],
+    };
+    let lambdas = rec.distinct("lambda")?;
+    let mut md = String::new();
+    for (metric, label) in metrics {
+        let sweep = claims::Sweep::from_summary(rec, metric)?;
+        for alpha in rec.distinct("alpha")? {
+            let _ = writeln!(md, "**{label}, α = {alpha}** (mean ± standard error over runs)\n");
+            let _ = writeln!(
+                md,
+                "| policy | {} |",
+                lambdas.iter().map(|l| format!("λ = {l}")).collect::<Vec<_>>().join(" | ")
+            );
+            let _ = writeln!(md, "|---|{}", "---|".repeat(lambdas.len()));
+            for policy in &sweep.policies {
+                let cells: Vec<String> = lambdas
+                    .iter()
+                    .map(|l| {
+                        l.parse::<f64>()
+                            .ok()
+                            .and_then(|l| sweep.at(policy, &alpha, l))
+                            .map_or("–".into(), |p| format!("{} ± {}", significant(p.mean), significant(p.sem)))
+                    })
+                    .collect();
+                let _ = writeln!(md, "| {policy} | {} |", cells.join(" | "));
+            }
+            md.push('\n');
+        }
+    }
+    Ok(md)
+}

@@ -1,0 +1,13 @@
+//! # rec-lambda-sweep
+//!
+//! The sweep layer over the [`rec_lambda`] core: experiment files (TOML) into
+//! cells, and the result files they produce.
+//!
+//! | module | job |
+//! |---|---|
+//! | [`config`] | experiment files and their sweep axes, into cells |
+//! | [`output`] | `summary.csv`, `curves.csv`, `states.csv`, `manifest.json`; the per-cell parts that let sweeps resume and shards merge |
+
+pub mod config;
+pub mod output;
+pub mod schema;

@@ -1,0 +1,231 @@
+//! Result files: `summary.csv`, `curves.csv`, `states.csv` and `manifest.json`.
+//!
+//! Numbers are written with Rust's shortest round-trip formatting, so reading
+//! a file back gives the same `f64` bits. Each file is written to a temporary
+//! name and renamed into place, so a reader never sees half a file.
+
+pub mod parts;
+
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use crate::config::Experiment;
+use rec_lambda::experiment::{CellStats, Horizon, MetricNames};
+use rec_lambda::stats::RunningStats;
+
+/// A problem writing results.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot write {path}: {source}")]
+pub struct OutputError {
+    /// The file or directory.
+    pub path: PathBuf,
+    /// Why.
+    #[source]
+    pub source: std::io::Error,
+}
+
+/// How the experiment ran, for the manifest.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunInfo {
+    /// Worker threads.
+    pub threads: usize,
+    /// Wall time of the runs, in seconds.
+    pub wall_time_seconds: f64,
+    /// Agent steps taken.
+    pub agent_steps: u64,
+}
+
+impl RunInfo {
+    /// Agent steps per second of wall time.
+    pub fn steps_per_second(&self) -> f64 {
+        self.agent_steps as f64 / self.wall_time_seconds
+    }
+}
+
+/// How one cell's results came about, for the manifest.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CellRecord {
+    /// Computed by this invocation (not resumed from an earlier one, or merged).
+    pub computed_now: bool,
+    /// Wall time of its computation, in seconds.
+    pub seconds: f64,
+}
+
+/// The header of `summary.csv` for an experiment with these columns and metrics.
+pub fn summary_header(columns: &[String], names: &MetricNames) -> Vec<String> {
+    let mut header = columns.to_vec();
+    header.extend(["runs", "mean", "sem", "ci95_low", "ci95_high"].map(String::from));
+    for name in &names.summary[1..] {
+        header.extend([name.clone(), format!("{name}_sem")]);
+    }
+    header
+}
+
+/// The header of `curves.csv`.
+pub fn curves_header(columns: &[String], names: &MetricNames) -> Vec<String> {
+    let mut header = columns.to_vec();
+    header.extend(["bin", "end", "mean", "sem"].map(String::from));
+    for name in &names.curve[1..] {
+        header.extend([name.clone(), format!("{name}_sem")]);
+    }
+    header
+}
+
+/// Writes the result files of `experiment` into `dir` (created if needed):
+/// `summary.csv`, `curves.csv`, `states.csv` and `manifest.json`.
+/// `stats[i]` and `records[i]` belong to `experiment.cells[i]`.
+pub fn write_results(
+    dir: &Path,
+    experiment: &Experiment,
+    stats: &[CellStats],
+    records: &[CellRecord],
+    info: &RunInfo,
+) -> Result<(), OutputError> {
+    let names = &experiment.metrics;
+    fs::create_dir_all(dir).map_err(|source| OutputError { path: dir.into(), source })?;
+    write_atomically(&dir.join("summary.csv"), &summary_csv(experiment, names, stats))?;
+    write_atomically(&dir.join("curves.csv"), &curves_csv(experiment, names, stats))?;
+    write_atomically(&dir.join("states.csv"), &states_csv(experiment, names, stats))?;
+    write_atomically(&dir.join("manifest.json"), &manifest_json(experiment, names, records, info))
+}
+
+fn summary_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]) -> Vec<u8> {
+    let mut csv = csv::Writer::from_writer(Vec::new());
+    write_row(&mut csv, summary_header(&experiment.columns, names));
+    for (cell, stats) in experiment.cells.iter().zip(stats) {
+        let main = &stats.summary[0];
+        let (low, high) = crate::schema::ci95(main);
+        let mut row = cell.labels.clone();
+        row.extend([stats.runs().to_string(), num(main.mean()), num(main.sem()), num(low), num(high)]);
+        row.extend(stats.summary[1..].iter().flat_map(mean_sem));
+        write_row(&mut csv, row);
+    }
+    csv.into_inner().expect("writing to memory cannot fail")
+}
+
+fn curves_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]) -> Vec<u8> {
+    let mut csv = csv::Writer::from_writer(Vec::new());
+    write_row(&mut csv, curves_header(&experiment.columns, names));
+    for (cell, stats) in experiment.cells.iter().zip(stats) {
+        let length = match cell.spec.horizon {
+            Horizon::Steps { steps } => steps,
+            Horizon::Episodes { episodes, .. } => episodes,
+        };
+        for (bin, metrics) in stats.curve.iter().enumerate() {
+            let end = ((bin as u64 + 1) * cell.spec.curve_bin).min(length);
+            let mut row = cell.labels.clone();
+            row.extend([bin.to_string(), end.to_string()]);
+            row.extend(metrics.iter().flat_map(mean_sem));
+            write_row(&mut csv, row);
+        }
+    }
+    csv.into_inner().expect("writing to memory cannot fail")
+}
+
+/// Per-state values at the end of the runs, for cells that learn any; a
+/// metric a cell does not have is left empty.
+fn states_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]) -> Vec<u8> {
+    let mut csv = csv::Writer::from_writer(Vec::new());
+    let mut header = experiment.columns.clone();
+    header.push("state".into());
+    for name in &names.state {
+        header.extend([name.clone(), format!("{name}_sem")]);
+    }
+    write_row(&mut csv, header);
+    for (cell, stats) in experiment.cells.iter().zip(stats) {
+        for (state, metrics) in stats.states.iter().enumerate() {
+            if metrics.iter().all(|m| m.count() == 0) {
+                continue;
+            }
+            let mut row = cell.labels.clone();
+            row.push(state.to_string());
+            for m in metrics {
+                row.extend(if m.count() == 0 { [String::new(), String::new()] } else { mean_sem(m) });
+            }
+            write_row(&mut csv, row);
+        }
+    }
+    csv.into_inner().expect("writing to memory cannot fail")
+}
+
+fn manifest_json(experiment: &Experiment, names: &MetricNames, records: &[CellRecord], info: &RunInfo) -> Vec<u8> {
+    #[derive(Serialize)]
+    struct Cell<'a> {
+        labels: &'a [String],
+        key: u64,
+        spec: &'a rec_lambda::experiment::CellSpec,
+        /// Parts of this cell computed by this invocation, and their wall time.
+        computed_now: bool,
+        seconds: f64,
+    }
+    #[derive(Serialize)]
+    struct Manifest<'a> {
+        name: &'a str,
+        crate_version: &'static str,
+        config_hash: String,
+        seed: u64,
+        runs: u64,
+        threads: usize,
+        wall_time_seconds: f64,
+        agent_steps: u64,
+        agent_steps_per_second: f64,
+        columns: &'a [String],
+        metrics: &'a MetricNames,
+        settings: &'a toml::Table,
+        cells: Vec<Cell<'a>>,
+    }
+    let manifest = Manifest {
+        name: &experiment.name,
+        crate_version: env!("CARGO_PKG_VERSION"),
+        config_hash: format!("{:016x}", parts::config_hash(experiment)),
+        seed: experiment.seed,
+        runs: experiment.runs,
+        threads: info.threads,
+        wall_time_seconds: info.wall_time_seconds,
+        agent_steps: info.agent_steps,
+        agent_steps_per_second: info.steps_per_second(),
+        columns: &experiment.columns,
+        metrics: names,
+        settings: &experiment.settings,
+        cells: experiment
+            .cells
+            .iter()
+            .zip(records)
+            .map(|(c, r)| Cell {
+                labels: &c.labels,
+                key: c.spec.key(),
+                spec: &c.spec,
+                computed_now: r.computed_now,
+                seconds: r.seconds,
+            })
+            .collect(),
+    };
+    let mut json = serde_json::to_vec_pretty(&manifest).expect("the manifest always serialises");
+    json.push(b'\n');
+    json
+}
+
+fn mean_sem(stats: &RunningStats) -> [String; 2] {
+    [num(stats.mean()), num(stats.sem())]
+}
+
+/// Shortest representation that reads back as the same `f64`.
+fn num(x: f64) -> String {
+    x.to_string()
+}
+
+fn write_row(csv: &mut csv::Writer<Vec<u8>>, row: Vec<String>) {
+    csv.write_record(row).expect("writing to memory cannot fail");
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same directory.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
+    let tmp = path.with_extension(format!("{}.tmp", path.extension().and_then(|e| e.to_str()).unwrap_or_default()));
+    let error = |source| OutputError { path: path.into(), source };
+    let mut file = fs::File::create(&tmp).map_err(error)?;
+    file.write_all(bytes).and_then(|()| file.sync_all()).map_err(error)?;
+    fs::rename(&tmp, path).map_err(error)
+}
