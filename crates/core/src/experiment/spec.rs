@@ -168,8 +168,19 @@ impl PolicyKind {
         }
     }
 
+    /// The policy named `name` in configuration files and outputs, if any.
+    ///
+    /// ```
+    /// use rec_lambda::experiment::PolicyKind;
+    /// assert_eq!(PolicyKind::from_name("vdbe-softmax"), Some(PolicyKind::VdbeSoftmax));
+    /// assert_eq!(PolicyKind::from_name("greedy"), None);
+    /// ```
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == name)
+    }
+
     /// The symbol of the explored parameter: ε, τ or φ.
-    pub(crate) fn parameter_symbol(self) -> &'static str {
+    pub fn parameter_symbol(self) -> &'static str {
         match self {
             PolicyKind::Egreedy | PolicyKind::Mbe => "ε",
             PolicyKind::Softmax => "τ",
