@@ -454,7 +454,7 @@ proptest! {
 }
 
 // ---------------------------------------------------------------------------
-// Episodes through the Learner (MODEL.md §1 step 1 truncation, §1.6)
+// Episodes through the Learner (MODEL.md §1.1 truncation, §1.6)
 // ---------------------------------------------------------------------------
 
 /// α = 0.5, γ = 0.5, λ = 0 (one action, so every step is greedy).

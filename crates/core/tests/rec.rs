@@ -105,7 +105,7 @@ fn gaussian_update_sigma_clips_at_its_bounds() {
     close3(state_of(&g), (0.5002, 0.0013, 2.1), "after σ_min");
 }
 
-/// The literal MODEL.md formula agrees with the hand numbers above (a check of
+/// MODEL.md §3's update, written out literally, agrees with the hand numbers above (a check of
 /// the helper used with random θ below).
 #[test]
 fn spec_helper_reproduces_hand_numbers() {
@@ -218,7 +218,7 @@ fn draws_are_clipped_gaussian() {
 // ---------------------------------------------------------------------------
 
 /// θ is drawn at begin_episode and held; observe_step does not learn; the
-/// end-of-episode update with the return matches the MODEL.md by hand.
+/// end-of-episode update with the return matches MODEL.md §3.2, computed by hand.
 #[test]
 fn rec_global_holds_theta_for_the_episode_and_learns_from_the_return() {
     let alpha = 0.5;
