@@ -20,6 +20,8 @@
 use std::collections::BTreeMap;
 use std::fmt;
 
+use rec_lambda_sweep::schema::{MEAN, Notation, sem_column};
+
 use crate::results::{ResultsError, ResultsTable};
 
 /// Two-sided 5% critical value of the normal distribution.
@@ -88,12 +90,8 @@ impl fmt::Display for Point {
 }
 
 /// `x` to three significant digits, for evidence text.
-pub fn significant(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() {
-        return format!("{x}");
-    }
-    let digits = (2 - x.abs().log10().floor() as i32).max(0) as usize;
-    format!("{x:.digits$}")
+fn significant(x: f64) -> String {
+    rec_lambda_sweep::schema::significant(x, Notation::Fixed)
 }
 
 /// The difference `a − b` of two independent means.
@@ -169,7 +167,7 @@ pub struct Sweep {
 impl Sweep {
     /// Reads `metric` (and `<metric>_sem`, or `sem` for `mean`) from a summary.
     pub fn from_summary(table: &ResultsTable, metric: &str) -> Result<Self, ResultsError> {
-        let sem_column = if metric == "mean" { "sem".to_string() } else { format!("{metric}_sem") };
+        let sem_column = sem_column(metric);
         let mut curves: BTreeMap<(String, String), Vec<(f64, Point)>> = BTreeMap::new();
         for row in 0..table.len() {
             let key = (table.text(row, "policy")?.to_string(), table.text(row, "alpha")?.to_string());
@@ -248,7 +246,7 @@ fn rises(curve: &[(f64, Point)]) -> (Verdict, String) {
 
 /// The claims about Figure 2 (the robot) from a REC-local summary.
 pub fn figure2(summary: &ResultsTable) -> Result<Vec<Claim>, ResultsError> {
-    let sweep = Sweep::from_summary(summary, "mean")?;
+    let sweep = Sweep::from_summary(summary, MEAN)?;
     let (low, high) = ("0.1", "1");
     let mut claims = Vec::new();
 
@@ -329,7 +327,7 @@ pub fn robustness(rec: &ResultsTable, fixed: &[ResultsTable]) -> Result<Claim, R
     if fixed.is_empty() {
         return Ok(missing(id, statement, criterion, "the fixed-parameter sweeps"));
     }
-    let rec_sweep = Sweep::from_summary(rec, "mean")?;
+    let rec_sweep = Sweep::from_summary(rec, MEAN)?;
     let mut verdicts = Vec::new();
     let mut evidence = Vec::new();
     for alpha in rec.distinct("alpha")? {
@@ -344,7 +342,7 @@ pub fn robustness(rec: &ResultsTable, fixed: &[ResultsTable]) -> Result<Claim, R
             for l in &lambdas {
                 let at = rows.filter("lambda", l)?;
                 if !at.is_empty() {
-                    sum += at.number(0, "mean")?;
+                    sum += at.number(0, MEAN)?;
                     n += 1.0;
                 }
             }
@@ -377,7 +375,7 @@ fn spread(values: &[f64]) -> f64 {
 
 /// The claims about Figure 3 (two-goal mountain car) from a REC-global summary.
 pub fn figure3(summary: &ResultsTable) -> Result<Vec<Claim>, ResultsError> {
-    let returns = Sweep::from_summary(summary, "mean")?;
+    let returns = Sweep::from_summary(summary, MEAN)?;
     let left = Sweep::from_summary(summary, "left_goal_rate")?;
     let alpha = summary.distinct("alpha")?.into_iter().next().unwrap_or_default();
     let mut claims = Vec::new();

@@ -10,8 +10,10 @@ use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use crate::claims::{self, Claim, Point, Verdict, compare, significant};
-use crate::plot::{Band, HeatMapLabels, LineFigure, PlotError, heatmap};
+use rec_lambda_sweep::schema::{END, MEAN, RUNS, SEM};
+
+use crate::claims::{self, Claim, Point, Verdict, compare};
+use crate::plot::{Band, HeatMapLabels, LineFigure, PlotError, Runs, heatmap};
 use crate::results::{ResultsError, ResultsTable};
 
 /// Which of the paper's figures.
@@ -107,7 +109,7 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
     let rec = dir.join("rec");
     let summary = ResultsTable::summary(&rec)?;
     let curves = ResultsTable::curves(&rec)?;
-    let runs = summary.number(0, "runs")? as u64;
+    let runs = summary.number(0, RUNS)? as u64;
     let lambdas = summary.distinct("lambda")?;
     let figures_dir = dir.join("figures");
     let mut figures = Vec::new();
@@ -120,7 +122,7 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
     match paper {
         Paper::Figure2 => {
             let title = format!("Crawling robot, REC-local: average reward per step ({runs} runs, 95% CI bands)");
-            let figure = LineFigure::new("lambda", "mean")
+            let figure = LineFigure::new("lambda", MEAN)
                 .series("policy")
                 .panels("alpha")
                 .title(&title)
@@ -134,11 +136,11 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
             )?;
             for lambda in [&first_lambda, &last_lambda] {
                 let title = format!("Crawling robot, REC-local, λ = {lambda}: learning curves ({runs} runs)");
-                let figure = LineFigure::new("end", "mean")
+                let figure = LineFigure::new(END, MEAN)
                     .series("policy")
                     .panels("alpha")
                     .filter("lambda", lambda)
-                    .band(Band::sem_of("mean", crate::plot::Runs::Count(runs)))
+                    .band(Band::sem_of(MEAN, Runs::Count(runs)))
                     .title(&title)
                     .x_label("step")
                     .y_label("reward per step, bins of 100 steps");
@@ -152,7 +154,7 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
         }
         Paper::Figure3 => {
             let metrics = [
-                ("mean", "mean return per episode", "return"),
+                (MEAN, "mean return per episode", "return"),
                 ("right_goal_rate", "fraction of episodes ending at the right goal", "right-goal"),
                 ("left_goal_rate", "fraction of episodes ending at the left goal", "left-goal"),
             ];
@@ -168,10 +170,10 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
             }
             for lambda in [&first_lambda, &last_lambda] {
                 let title = format!("Two-goal car, REC-global, λ = {lambda}: learning ({runs} runs)");
-                let figure = LineFigure::new("end", "mean")
+                let figure = LineFigure::new(END, MEAN)
                     .series("policy")
                     .filter("lambda", lambda)
-                    .band(Band::sem_of("mean", crate::plot::Runs::Count(runs)))
+                    .band(Band::sem_of(MEAN, Runs::Count(runs)))
                     .title(&title)
                     .x_label("episode")
                     .y_label("return per episode");
@@ -190,10 +192,10 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
             continue;
         }
         let fixed = ResultsTable::summary(&fixed_dir)?;
-        let fixed_runs = fixed.number(0, "runs")? as u64;
+        let fixed_runs = fixed.number(0, RUNS)? as u64;
         let task = if paper == Paper::Figure2 { "Crawling robot" } else { "Two-goal car" };
         let title = format!("{task}, {policy}, fixed {} ({fixed_runs} runs)", parameter_name(policy));
-        let mut figure = LineFigure::new("lambda", "mean")
+        let mut figure = LineFigure::new("lambda", MEAN)
             .series("value")
             .title(&title)
             .x_label("λ (trace decay)")
@@ -268,11 +270,11 @@ fn rec_versus_fixed(dir: &Path, rec: &ResultsTable) -> Result<(Vec<String>, Stri
                     continue;
                 }
                 let point = |t: &ResultsTable, r: usize| -> Result<Point, ResultsError> {
-                    Ok(Point { mean: t.number(r, "mean")?, sem: t.number(r, "sem")? })
+                    Ok(Point { mean: t.number(r, MEAN)?, sem: t.number(r, SEM)? })
                 };
                 let mut best = 0;
                 for r in 1..here.len() {
-                    if here.number(r, "mean")? > here.number(best, "mean")? {
+                    if here.number(r, MEAN)? > here.number(best, MEAN)? {
                         best = r;
                     }
                 }
@@ -416,9 +418,9 @@ pub fn write_report(dir: &Path, paper: Paper, setup: &Setup) -> Result<PathBuf, 
 /// Mean ± standard error per policy (rows) and λ (columns), one table per α.
 fn numbers_table(rec: &ResultsTable, paper: Paper) -> Result<String, ResultsError> {
     let metrics: &[(&str, &str)] = match paper {
-        Paper::Figure2 => &[("mean", "average reward per step")],
+        Paper::Figure2 => &[(MEAN, "average reward per step")],
         Paper::Figure3 => &[
-            ("mean", "mean return per episode"),
+            (MEAN, "mean return per episode"),
             ("right_goal_rate", "right-goal rate"),
             ("left_goal_rate", "left-goal rate"),
             ("timeout_rate", "step-limit rate"),
@@ -443,7 +445,7 @@ fn numbers_table(rec: &ResultsTable, paper: Paper) -> Result<String, ResultsErro
                         l.parse::<f64>()
                             .ok()
                             .and_then(|l| sweep.at(policy, &alpha, l))
-                            .map_or("–".into(), |p| format!("{} ± {}", significant(p.mean), significant(p.sem)))
+                            .map_or("–".into(), |p| p.to_string())
                     })
                     .collect();
                 let _ = writeln!(md, "| {policy} | {} |", cells.join(" | "));

@@ -36,7 +36,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use statrs::distribution::{ContinuousCDF, StudentsT};
+use rec_lambda_sweep::schema::{self, BIN, CI95_HIGH, CI95_LOW, MEAN, Notation, RUNS, sem_column, significant};
 
 use crate::results::{ResultsError, ResultsTable};
 
@@ -239,11 +239,11 @@ impl Band {
     /// assert!(matches!(Band::ci95(), Band::Columns { .. }));
     /// ```
     pub fn ci95() -> Self {
-        Self::Columns { low: "ci95_low".into(), high: "ci95_high".into() }
+        Self::Columns { low: CI95_LOW.into(), high: CI95_HIGH.into() }
     }
 
     /// A 95% interval from `metric`'s standard-error column: `sem` for `mean`,
-    /// `<metric>_sem` for the others, as `output` names them.
+    /// `<metric>_sem` for the others ([`schema::sem_column`]).
     ///
     /// ```
     /// use rec_lambda_report::plot::{Band, Runs};
@@ -258,28 +258,22 @@ impl Band {
         if *self != Band::Auto {
             return self.clone();
         }
-        if y == "mean" && table.has_column("ci95_low") && table.has_column("ci95_high") {
+        if y == MEAN && table.has_column(CI95_LOW) && table.has_column(CI95_HIGH) {
             return Band::ci95();
         }
         let sem = sem_column(y);
         if !table.has_column(&sem) {
             return Band::None;
         }
-        let runs = if table.has_column("runs") { Runs::Column("runs".into()) } else { Runs::Large };
+        let runs = if table.has_column(RUNS) { Runs::Column(RUNS.into()) } else { Runs::Large };
         Band::Sem { sem, runs }
     }
 }
 
-fn sem_column(metric: &str) -> String {
-    if metric == "mean" { "sem".into() } else { format!("{metric}_sem") }
-}
-
-/// Two-sided 95% quantile for a mean of `n` runs (NaN below two runs).
-fn t_quantile(n: f64) -> f64 {
-    if n.is_nan() || n < 2.0 {
-        return f64::NAN;
-    }
-    StudentsT::new(0.0, 1.0, n - 1.0).map_or(f64::NAN, |t| t.inverse_cdf(0.975))
+/// [`schema::t_975`] for a run count read from a table: NaN (no band) unless
+/// it is a whole number.
+fn t_975_of(runs: f64) -> f64 {
+    if runs >= 0.0 && runs.fract() == 0.0 { schema::t_975(runs as u64) } else { f64::NAN }
 }
 
 /// A line figure: one line per value of the `series` column with a shaded
@@ -547,8 +541,8 @@ impl LineFigure {
                 Band::Columns { low, high } => (rows.number(row, low)?, rows.number(row, high)?),
                 Band::Sem { sem, runs } => {
                     let n = match runs {
-                        Runs::Column(column) => t_quantile(rows.number(row, column)?),
-                        Runs::Count(n) => t_quantile(*n as f64),
+                        Runs::Column(column) => t_975_of(rows.number(row, column)?),
+                        Runs::Count(n) => schema::t_975(*n),
                         Runs::Large => 1.96,
                     };
                     let half = n * rows.number(row, sem)?;
@@ -677,7 +671,7 @@ fn label(column: &str, value: &str) -> String {
 /// curves, all others elsewhere) whose values differ among `rows`.
 fn varying_settings(table: &ResultsTable, rows: &[usize]) -> Vec<String> {
     let columns = table.columns();
-    let end = columns.iter().position(|c| c == "runs" || c == "bin").unwrap_or(columns.len());
+    let end = columns.iter().position(|c| c == RUNS || c == BIN).unwrap_or(columns.len());
     (0..end)
         .filter(|&c| rows.iter().any(|&r| table.row(r)[c] != table.row(rows[0])[c]))
         .map(|c| columns[c].clone())
@@ -995,7 +989,7 @@ fn render_heatmap<DB: DrawingBackend>(
         let ink = if luminance(fill) < 0.5 { WHITE } else { BLACK };
         let style =
             TextStyle::from((FONT_FAMILY, 18).into_font()).color(&ink).pos(Pos::new(HPos::Center, VPos::Center));
-        grid.draw_series(std::iter::once(Text::new(significant(value), (x, y), style)))?;
+        grid.draw_series(std::iter::once(Text::new(significant(value, Notation::Compact), (x, y), style)))?;
     }
 
     // The colour bar: a column of thin strips from the smallest value up.
@@ -1058,59 +1052,15 @@ fn luminance(colour: RGBColor) -> f64 {
     (0.2126 * colour.0 as f64 + 0.7152 * colour.1 as f64 + 0.0722 * colour.2 as f64) / 255.0
 }
 
-/// `value` to three significant digits: fixed notation from 0.001 to below
-/// 100 000, scientific outside; `NaN` for non-finite values.
-fn significant(value: f64) -> String {
-    if !value.is_finite() {
-        return "NaN".into();
-    }
-    if value == 0.0 {
-        return "0".into();
-    }
-    let magnitude = value.abs().log10().floor() as i32;
-    if !(-3..5).contains(&magnitude) {
-        return format!("{value:.2e}");
-    }
-    let decimals = (2 - magnitude).max(0) as usize;
-    let text = format!("{value:.decimals$}");
-    // Rounding can carry into a new digit (0.9996 → "1.000"): redo from the text.
-    match text.parse::<f64>() {
-        Ok(rounded) if rounded.abs().log10().floor() as i32 > magnitude => {
-            format!("{rounded:.prec$}", prec = (1 - magnitude).max(0) as usize)
-        }
-        _ => text,
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn significant_digits() {
-        assert_eq!(significant(0.5), "0.500");
-        assert_eq!(significant(0.123456), "0.123");
-        assert_eq!(significant(12.345), "12.3");
-        assert_eq!(significant(1234.4), "1234");
-        assert_eq!(significant(-0.0421), "-0.0421");
-        assert_eq!(significant(0.9996), "1.00");
-        assert_eq!(significant(0.00001234), "1.23e-5");
-        assert_eq!(significant(f64::NAN), "NaN");
-        assert_eq!(significant(0.0), "0");
-    }
 
     #[test]
     fn labels_use_symbols_for_numeric_settings() {
         assert_eq!(label("alpha", "0.1"), "α = 0.1");
         assert_eq!(label("policy", "softmax"), "softmax");
         assert_eq!(label("seed", "3"), "seed = 3");
-    }
-
-    #[test]
-    fn t_quantile_matches_tables() {
-        assert!((t_quantile(2.0) - 12.706204736).abs() < 1e-6);
-        assert!((t_quantile(5.0) - 2.776445105).abs() < 1e-6);
-        assert!(t_quantile(1.0).is_nan());
     }
 
     #[test]

@@ -13,6 +13,7 @@ use std::path::{Path, PathBuf};
 use serde::Serialize;
 
 use crate::config::Experiment;
+use crate::schema::{self, BIN, CI95_HIGH, CI95_LOW, END, MEAN, RUNS, STATE, sem_column};
 use rec_lambda::experiment::{CellStats, Horizon, MetricNames};
 use rec_lambda::stats::RunningStats;
 
@@ -54,29 +55,43 @@ pub struct CellRecord {
     pub seconds: f64,
 }
 
-/// The header of `summary.csv` for an experiment with these columns and metrics.
+/// The header of `summary.csv` for an experiment with these settings columns
+/// and metrics: the settings, then [`RUNS`], [`MEAN`] with its standard error
+/// and 95% interval, then each further summary metric with its standard error
+/// (see [`schema`]).
 pub fn summary_header(columns: &[String], names: &MetricNames) -> Vec<String> {
     let mut header = columns.to_vec();
-    header.extend(["runs", "mean", "sem", "ci95_low", "ci95_high"].map(String::from));
+    header.extend([RUNS.into(), MEAN.into(), sem_column(MEAN), CI95_LOW.into(), CI95_HIGH.into()]);
     for name in &names.summary[1..] {
-        header.extend([name.clone(), format!("{name}_sem")]);
+        header.extend(with_sem(name));
     }
     header
 }
 
-/// The header of `curves.csv`.
+/// The header of `curves.csv`: the settings, then [`BIN`], [`END`], and each
+/// curve metric ([`MEAN`] first) with its standard error (see [`schema`]).
 pub fn curves_header(columns: &[String], names: &MetricNames) -> Vec<String> {
     let mut header = columns.to_vec();
-    header.extend(["bin", "end", "mean", "sem"].map(String::from));
+    header.extend([BIN.into(), END.into(), MEAN.into(), sem_column(MEAN)]);
     for name in &names.curve[1..] {
-        header.extend([name.clone(), format!("{name}_sem")]);
+        header.extend(with_sem(name));
     }
     header
+}
+
+/// A metric's two columns: its mean and its standard error.
+fn with_sem(metric: &str) -> [String; 2] {
+    [metric.into(), sem_column(metric)]
 }
 
 /// Writes the result files of `experiment` into `dir` (created if needed):
 /// `summary.csv`, `curves.csv`, `states.csv` and `manifest.json`.
 /// `stats[i]` and `records[i]` belong to `experiment.cells[i]`.
+///
+/// # Errors
+///
+/// `dir` cannot be created, or a file in it cannot be written or renamed
+/// into place; the error names the path.
 pub fn write_results(
     dir: &Path,
     experiment: &Experiment,
@@ -97,7 +112,7 @@ fn summary_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]
     write_row(&mut csv, summary_header(&experiment.columns, names));
     for (cell, stats) in experiment.cells.iter().zip(stats) {
         let main = &stats.summary[0];
-        let (low, high) = crate::schema::ci95(main);
+        let (low, high) = schema::ci95(main);
         let mut row = cell.labels.clone();
         row.extend([stats.runs().to_string(), num(main.mean()), num(main.sem()), num(low), num(high)]);
         row.extend(stats.summary[1..].iter().flat_map(mean_sem));
@@ -130,9 +145,9 @@ fn curves_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats])
 fn states_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]) -> Vec<u8> {
     let mut csv = csv::Writer::from_writer(Vec::new());
     let mut header = experiment.columns.clone();
-    header.push("state".into());
+    header.push(STATE.into());
     for name in &names.state {
-        header.extend([name.clone(), format!("{name}_sem")]);
+        header.extend(with_sem(name));
     }
     write_row(&mut csv, header);
     for (cell, stats) in experiment.cells.iter().zip(stats) {
@@ -221,7 +236,13 @@ fn write_row(csv: &mut csv::Writer<Vec<u8>>, row: Vec<String>) {
     csv.write_record(row).expect("writing to memory cannot fail");
 }
 
-/// Writes `bytes` to `path` through a temporary file in the same directory.
+/// Writes `bytes` to `path` through a temporary file in the same directory,
+/// renamed into place, so that a reader never sees half a file.
+///
+/// # Errors
+///
+/// The temporary file cannot be created, written or synced, or cannot be
+/// renamed to `path`; the error names `path`.
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
     let tmp = path.with_extension(format!("{}.tmp", path.extension().and_then(|e| e.to_str()).unwrap_or_default()));
     let error = |source| OutputError { path: path.into(), source };
