@@ -4,8 +4,9 @@
 //! chunks of a cell when one huge cell is split across shards). Each item's
 //! statistics are written to `parts/` the moment it finishes, atomically, so
 //! a killed sweep loses only the items in flight. `parts/config.json` holds
-//! the hash of the resolved configuration: a different experiment cannot
-//! resume into, or merge with, these parts.
+//! the hash of the resolved configuration and the version of rec-lambda: a
+//! different experiment, or another version, cannot resume into, or merge
+//! with, these parts.
 
 use std::fs;
 use std::ops::Range;
@@ -103,9 +104,16 @@ pub struct PartsConfig {
     pub experiment: String,
     /// How many shards the work is split into.
     pub shards: usize,
+    /// The version of rec-lambda that wrote the parts (`None` in directories
+    /// written before it was recorded).
+    #[serde(default)]
+    pub crate_version: Option<String>,
 }
 
 /// A problem with the parts directory.
+///
+/// Errors that come from the file system or from parsing keep that cause as
+/// their [`source`](std::error::Error::source); their message says which file.
 #[derive(Debug, thiserror::Error)]
 pub enum PartsError {
     /// The directory holds this experiment split into a different number of shards.
@@ -121,14 +129,6 @@ pub enum PartsError {
         /// This invocation's shard count.
         expected: usize,
     },
-    /// Reading or writing a file.
-    #[error("{path}: {message}")]
-    File {
-        /// The file.
-        path: PathBuf,
-        /// What went wrong.
-        message: String,
-    },
     /// The directory holds results of another configuration.
     #[error(
         "{dir} holds results of a different configuration (hash {found:016x}, this one is {expected:016x}); \
@@ -142,11 +142,77 @@ pub enum PartsError {
         /// This experiment's hash.
         expected: u64,
     },
+    /// The directory holds parts written by another version of rec-lambda,
+    /// whose numbers need not be the same.
+    #[error(
+        "{dir} holds results of rec-lambda {found}, this is {expected}; \
+         use another --out, or --force to discard them and recompute"
+    )]
+    OtherVersion {
+        /// The output directory.
+        dir: PathBuf,
+        /// The version that wrote it (`unknown` for a version that did not record it).
+        found: String,
+        /// This version.
+        expected: String,
+    },
+    /// A file could not be read.
+    #[error("cannot read {path}")]
+    Read {
+        /// The file or directory.
+        path: PathBuf,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A file or directory could not be written, created or removed.
+    #[error("cannot write {path}")]
+    Write {
+        /// The file or directory.
+        path: PathBuf,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A file is not what rec-lambda writes there.
+    #[error("{path} is damaged or was not written by this version of rec-lambda; delete it (its work is recomputed)")]
+    Damaged {
+        /// The file.
+        path: PathBuf,
+        /// The parse error.
+        #[source]
+        source: serde_json::Error,
+    },
+    /// A directory has no `parts/config.json`.
+    #[error("{dir} is not an output directory of rec-lambda run: it has no parts/config.json")]
+    NotAnOutput {
+        /// The directory.
+        dir: PathBuf,
+    },
+    /// A part whose configuration is not its directory's.
+    #[error("{path} belongs to another configuration than its directory; delete it, or run the shard again")]
+    ForeignPart {
+        /// The part's file.
+        path: PathBuf,
+    },
 }
 
-fn file_error(path: &Path, message: impl ToString) -> PartsError {
-    PartsError::File { path: path.into(), message: message.to_string() }
+fn read_error(path: &Path) -> impl FnOnce(std::io::Error) -> PartsError + '_ {
+    move |source| PartsError::Read { path: path.into(), source }
 }
+
+fn write_error(path: &Path) -> impl FnOnce(std::io::Error) -> PartsError + '_ {
+    move |source| PartsError::Write { path: path.into(), source }
+}
+
+impl From<super::OutputError> for PartsError {
+    fn from(e: super::OutputError) -> Self {
+        Self::Write { path: e.path, source: e.source }
+    }
+}
+
+/// This crate's version, as `parts/config.json` records it.
+pub const CRATE_VERSION: &str = env!("CARGO_PKG_VERSION");
 
 /// FNV-1a over the canonical JSON of everything that determines the results:
 /// seed, runs, columns, metrics and every cell's labels and settings.
@@ -178,34 +244,45 @@ pub struct PartStore {
 
 impl PartStore {
     /// Opens (creating) `out/parts` for `experiment` split into `shards`.
-    /// Parts of another configuration are refused, or with `force` deleted.
+    /// Parts of another configuration, another shard count or another
+    /// version of rec-lambda are refused, or with `force` deleted.
     pub fn open(out: &Path, experiment: &Experiment, shards: usize, force: bool) -> Result<Self, PartsError> {
         let dir = out.join("parts");
         let config_hash = config_hash(experiment);
         let config_file = dir.join("config.json");
-        if let Some(found) = read_config(&config_file)?
-            && (found.config_hash != config_hash || found.shards != shards)
-        {
-            if !force && found.config_hash != config_hash {
-                return Err(PartsError::OtherConfiguration {
+        if let Some(found) = read_config(&config_file)? {
+            let conflict = if found.config_hash != config_hash {
+                Some(PartsError::OtherConfiguration {
                     dir: out.into(),
                     found: found.config_hash,
                     expected: config_hash,
-                });
+                })
+            } else if !found.same_version() {
+                Some(PartsError::OtherVersion {
+                    dir: out.into(),
+                    found: found.version_name(),
+                    expected: CRATE_VERSION.into(),
+                })
+            } else if found.shards != shards {
+                Some(PartsError::OtherSharding { dir: out.into(), found: found.shards, expected: shards })
+            } else {
+                None
+            };
+            match conflict {
+                Some(conflict) if !force => return Err(conflict),
+                Some(_) => fs::remove_dir_all(&dir).map_err(write_error(&dir))?,
+                None => {}
             }
-            if !force {
-                return Err(PartsError::OtherSharding { dir: out.into(), found: found.shards, expected: shards });
-            }
-            fs::remove_dir_all(&dir).map_err(|e| file_error(&dir, e))?;
         }
-        fs::create_dir_all(&dir).map_err(|e| file_error(&dir, e))?;
+        fs::create_dir_all(&dir).map_err(write_error(&dir))?;
         let config = PartsConfig {
             config_hash,
             experiment: toml::to_string(&experiment.settings).expect("settings came from TOML"),
             shards,
+            crate_version: Some(CRATE_VERSION.into()),
         };
         let json = serde_json::to_vec_pretty(&config).expect("the config serialises");
-        write_atomically(&config_file, &json).map_err(|e| file_error(&config_file, e))?;
+        write_atomically(&config_file, &json)?;
         Ok(Self { dir, config_hash })
     }
 
@@ -218,9 +295,9 @@ impl PartStore {
     pub fn load(&self, item: &WorkItem) -> Result<Option<Part>, PartsError> {
         let path = self.dir.join(item.file_name());
         let part = match fs::read(&path) {
-            Ok(bytes) => serde_json::from_slice::<Part>(&bytes).map_err(|e| file_error(&path, e))?,
+            Ok(bytes) => parse::<Part>(&path, &bytes)?,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-            Err(e) => return Err(file_error(&path, e)),
+            Err(e) => return Err(read_error(&path)(e)),
         };
         Ok((part.config_hash == self.config_hash && part.item == *item).then_some(part))
     }
@@ -229,15 +306,31 @@ impl PartStore {
     pub fn save(&self, part: &Part) -> Result<(), PartsError> {
         let path = self.dir.join(part.item.file_name());
         let json = serde_json::to_vec(part).expect("a part serialises");
-        write_atomically(&path, &json).map_err(|e| file_error(&path, e))
+        Ok(write_atomically(&path, &json)?)
     }
+}
+
+impl PartsConfig {
+    /// Written by this version of rec-lambda.
+    pub fn same_version(&self) -> bool {
+        self.crate_version.as_deref() == Some(CRATE_VERSION)
+    }
+
+    /// The version that wrote it, for messages.
+    pub fn version_name(&self) -> String {
+        self.crate_version.clone().unwrap_or_else(|| "(a version that did not record it)".into())
+    }
+}
+
+fn parse<T: serde::de::DeserializeOwned>(path: &Path, bytes: &[u8]) -> Result<T, PartsError> {
+    serde_json::from_slice(bytes).map_err(|source| PartsError::Damaged { path: path.into(), source })
 }
 
 fn read_config(path: &Path) -> Result<Option<PartsConfig>, PartsError> {
     match fs::read(path) {
-        Ok(bytes) => serde_json::from_slice(&bytes).map(Some).map_err(|e| file_error(path, e)),
+        Ok(bytes) => parse(path, &bytes).map(Some),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-        Err(e) => Err(file_error(path, e)),
+        Err(e) => Err(read_error(path)(e)),
     }
 }
 
@@ -245,21 +338,20 @@ fn read_config(path: &Path) -> Result<Option<PartsConfig>, PartsError> {
 pub fn read_dir(out: &Path) -> Result<(PartsConfig, Vec<Part>), PartsError> {
     let dir = out.join("parts");
     let config_file = dir.join("config.json");
-    let config = read_config(&config_file)?
-        .ok_or_else(|| file_error(&config_file, "missing: is this an output directory of rec-lambda run?"))?;
+    let config = read_config(&config_file)?.ok_or_else(|| PartsError::NotAnOutput { dir: out.into() })?;
     let mut parts = Vec::new();
     let mut names: Vec<PathBuf> = fs::read_dir(&dir)
-        .map_err(|e| file_error(&dir, e))?
+        .map_err(read_error(&dir))?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.file_name().is_some_and(|n| n.to_string_lossy().starts_with("cell-")))
         .filter(|p| p.extension().is_some_and(|e| e == "json"))
         .collect();
     names.sort();
     for path in names {
-        let bytes = fs::read(&path).map_err(|e| file_error(&path, e))?;
-        let part: Part = serde_json::from_slice(&bytes).map_err(|e| file_error(&path, e))?;
+        let bytes = fs::read(&path).map_err(read_error(&path))?;
+        let part: Part = parse(&path, &bytes)?;
         if part.config_hash != config.config_hash {
-            return Err(file_error(&path, "belongs to another configuration than its directory"));
+            return Err(PartsError::ForeignPart { path });
         }
         parts.push(part);
     }
@@ -332,4 +424,56 @@ pub fn cell_records(cells: usize, parts: &[Part], fresh: &[bool]) -> Vec<super::
             super::CellRecord { computed_now: mine().any(|(_, f)| *f), seconds: mine().map(|(p, _)| p.seconds).sum() }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::error::Error as _;
+
+    fn experiment() -> Experiment {
+        let text = r#"
+            name = "t"
+            environment.kind = "crawler"
+            agent = { alpha = 1.0, gamma = 0.95, lambda = 0.5 }
+            exploration = { policy = "egreedy", control = "rec-local" }
+            run = { runs = 2, steps = 10 }
+        "#;
+        Experiment::from_toml(text, &[]).unwrap()
+    }
+
+    #[test]
+    fn file_errors_name_the_file_and_keep_their_cause() {
+        let out = tempfile::tempdir().unwrap();
+        let experiment = experiment();
+        let store = PartStore::open(out.path(), &experiment, 1, false).unwrap();
+        let item = &plan(&experiment, 1)[0];
+        let path = out.path().join("parts").join(item.file_name());
+
+        fs::write(&path, "not json").unwrap();
+        let damaged = store.load(item).unwrap_err();
+        assert!(matches!(damaged, PartsError::Damaged { .. }), "{damaged:?}");
+        assert!(damaged.to_string().contains(&path.display().to_string()), "{damaged}");
+        assert!(damaged.source().unwrap().is::<serde_json::Error>());
+
+        fs::remove_file(&path).unwrap();
+        fs::create_dir(&path).unwrap(); // a directory where the part should be
+        let unreadable = store.load(item).unwrap_err();
+        assert!(matches!(unreadable, PartsError::Read { .. }), "{unreadable:?}");
+        assert!(unreadable.source().unwrap().is::<std::io::Error>());
+    }
+
+    #[test]
+    fn parts_of_another_version_are_refused_unless_forced() {
+        let out = tempfile::tempdir().unwrap();
+        let experiment = experiment();
+        PartStore::open(out.path(), &experiment, 1, false).unwrap();
+        let config = out.path().join("parts/config.json");
+        let text = fs::read_to_string(&config).unwrap().replace(CRATE_VERSION, "0.0.0-old");
+        fs::write(&config, text).unwrap();
+        let refused = PartStore::open(out.path(), &experiment, 1, false).unwrap_err();
+        assert!(matches!(&refused, PartsError::OtherVersion { found, .. } if found == "0.0.0-old"), "{refused:?}");
+        PartStore::open(out.path(), &experiment, 1, true).unwrap();
+        assert!(read_config(&config).unwrap().unwrap().same_version());
+    }
 }
