@@ -1,18 +1,18 @@
 //! `rec-lambda run`: an experiment file in, result files out.
+//!
+//! The work is [`rec_lambda_sweep::driver::run`]'s; this module reads the
+//! arguments, draws the progress bar and prints the summary line.
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use rayon::prelude::*;
 
-use rec_lambda::experiment::{fold, run_chunks};
 use rec_lambda_sweep::config::{Experiment, Override};
-use rec_lambda_sweep::output::parts::{Part, PartStore, WorkItem, assemble, cell_records, chunk_count, plan};
-use rec_lambda_sweep::output::{RunInfo, write_results};
+pub use rec_lambda_sweep::driver::Shard;
+use rec_lambda_sweep::driver::{self, Progress, RunOptions, RunReport};
 
 #[derive(Args)]
 pub struct RunArgs {
@@ -34,30 +34,11 @@ pub struct RunArgs {
     #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
     overrides: Vec<String>,
     /// Run only shard I of N (1 ≤ I ≤ N) of the work; combine the shards with `rec-lambda merge`.
-    #[arg(long, value_name = "I/N", value_parser = parse_shard)]
+    #[arg(long, value_name = "I/N")]
     shard: Option<Shard>,
     /// Discard results of a different configuration found in the output directory.
     #[arg(long)]
     force: bool,
-}
-
-/// Which part of the work this invocation does.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Shard {
-    /// 1-based index.
-    pub index: usize,
-    /// Number of shards.
-    pub count: usize,
-}
-
-fn parse_shard(text: &str) -> Result<Shard, String> {
-    let bad = || format!("`{text}`: use I/N with 1 ≤ I ≤ N, e.g. 2/8");
-    let (i, n) = text.split_once('/').ok_or_else(bad)?;
-    let (index, count) = (i.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
-    if index == 0 || index > count {
-        return Err(bad());
-    }
-    Ok(Shard { index, count })
 }
 
 /// How `execute` treats existing results and which work it does.
@@ -106,113 +87,68 @@ pub fn thread_count(threads: Option<usize>) -> Result<usize> {
     }
 }
 
-/// Runs `experiment` on `threads` threads into `out`, and prints a summary line.
-///
-/// Each finished cell (or block of a split cell) is saved to `out/parts/` at
-/// once; work saved by an earlier invocation with the same configuration is
-/// not repeated. Without a shard the result files are then written; a shard
-/// only leaves its parts, for `merge`.
-pub fn execute(experiment: &Experiment, out: &Path, threads: usize, options: Options) -> Result<RunInfo> {
-    let shards = options.shard.map_or(1, |s| s.count);
-    let store = PartStore::open(out, experiment, shards, options.force)?;
-    let items: Vec<_> = plan(experiment, shards)
-        .into_iter()
-        .filter(|item| options.shard.is_none_or(|s| item.shard == s.index))
-        .collect();
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
-    let total_runs: u64 = items.iter().map(|i| i.runs(experiment.runs).count() as u64).sum();
-    let progress = progress_bar(total_runs);
-    let start = Instant::now();
-    let parts: Vec<(Part, bool)> = pool.install(|| {
-        items.par_iter().map(|item| finish_item(experiment, &store, item, &progress)).collect::<Result<_>>()
-    })?;
-    progress.finish_and_clear();
-    let (parts, fresh): (Vec<Part>, Vec<bool>) = parts.into_iter().unzip();
-    let info = RunInfo {
-        threads,
-        wall_time_seconds: start.elapsed().as_secs_f64(),
-        agent_steps: parts
-            .iter()
-            .zip(&fresh)
-            .filter(|(_, f)| **f)
-            .flat_map(|(p, _)| &p.stats)
-            .map(|s| s.agent_steps)
-            .sum(),
-    };
-    let resumed = fresh.iter().filter(|f| !**f).count();
+/// Runs `experiment` on `threads` threads into `out` ([`driver::run`]) with
+/// a progress bar, and prints a summary line.
+pub fn execute(experiment: &Experiment, out: &Path, threads: usize, options: Options) -> Result<RunReport> {
+    let mut run_options = RunOptions::new(out).threads(threads).force(options.force);
+    run_options.shard = options.shard;
+    let report = driver::run(experiment, &run_options, &Bar::new())?;
+    let timing = &report.timing;
     if let Some(shard) = options.shard {
         println!(
-            "{} shard {}/{}: {} work items ({resumed} already done), {} agent steps in {:.2} s -> {}; combine with rec-lambda merge",
+            "{} shard {shard}: {} work items ({} already done), {} agent steps in {:.2} s -> {}; \
+             combine with rec-lambda merge",
             experiment.name,
-            shard.index,
-            shard.count,
-            parts.len(),
-            info.agent_steps,
-            info.wall_time_seconds,
+            report.items,
+            report.resumed,
+            timing.agent_steps,
+            timing.wall_time_seconds,
             out.display()
         );
-        return Ok(info);
+        return Ok(report);
     }
-    let stats = assemble(experiment, shards, &parts)?;
-    let records = cell_records(experiment.cells.len(), &parts, &fresh);
-    write_results(out, experiment, &stats, &records, &info)?;
     println!(
         "{}: {} cells x {} runs, {} agent steps in {:.2} s ({:.1} M steps/s on {} threads){} -> {}",
         experiment.name,
         experiment.cells.len(),
         experiment.runs,
-        info.agent_steps,
-        info.wall_time_seconds,
-        info.steps_per_second() / 1e6,
-        threads,
-        if resumed > 0 { format!(", {resumed} cells resumed") } else { String::new() },
+        timing.agent_steps,
+        timing.wall_time_seconds,
+        timing.agent_steps_per_second / 1e6,
+        timing.threads,
+        if report.resumed > 0 { format!(", {} cells resumed", report.resumed) } else { String::new() },
         out.display()
     );
-    Ok(info)
+    Ok(report)
 }
 
-/// The part of `item`: read back if an earlier invocation finished it
-/// (`false`), else computed and saved at once (`true`).
-fn finish_item(
-    experiment: &Experiment,
-    store: &PartStore,
-    item: &WorkItem,
-    progress: &ProgressBar,
-) -> Result<(Part, bool)> {
-    if let Some(part) = store.load(item)? {
-        progress.inc(item.runs(experiment.runs).count() as u64);
-        return Ok((part, false));
+/// The terminal's progress bar over runs (hidden when stderr is not a terminal).
+struct Bar(ProgressBar);
+
+impl Bar {
+    fn new() -> Self {
+        if !std::io::stderr().is_terminal() {
+            return Self(ProgressBar::hidden());
+        }
+        let bar = ProgressBar::no_length();
+        bar.set_style(
+            ProgressStyle::with_template("{elapsed_precise} [{wide_bar}] {pos}/{len} runs, eta {eta}")
+                .expect("the template is valid"),
+        );
+        Self(bar)
     }
-    let cell = &experiment.cells[item.cell];
-    let in_cell = || {
-        let settings: Vec<String> =
-            experiment.columns.iter().zip(&cell.labels).map(|(c, v)| format!("{c} = {v}")).collect();
-        format!("in the cell {}", settings.join(", "))
-    };
-    let started = Instant::now();
-    let chunks = run_chunks(&cell.spec, experiment.seed, experiment.runs, item.chunks.clone(), &|_| progress.inc(1))
-        .with_context(in_cell)?;
-    // A whole cell keeps its merged total; a block of a split cell keeps its
-    // chunks, so that `merge` can repeat the single-machine sums.
-    let stats = if item.chunks == (0..chunk_count(experiment.runs)) {
-        vec![fold(chunks, 0..experiment.runs).with_context(in_cell)?.expect("a cell has chunks")]
-    } else {
-        chunks
-    };
-    let part =
-        Part { config_hash: store.config_hash(), item: item.clone(), stats, seconds: started.elapsed().as_secs_f64() };
-    store.save(&part)?;
-    Ok((part, true))
 }
 
-fn progress_bar(total: u64) -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
+impl Progress for Bar {
+    fn start(&self, _items: usize, runs: u64) {
+        self.0.set_length(runs);
     }
-    let bar = ProgressBar::new(total);
-    bar.set_style(
-        ProgressStyle::with_template("{elapsed_precise} [{wide_bar}] {pos}/{len} runs, eta {eta}")
-            .expect("the template is valid"),
-    );
-    bar
+
+    fn runs_done(&self, runs: u64) {
+        self.0.inc(runs);
+    }
+
+    fn finish(&self) {
+        self.0.finish_and_clear();
+    }
 }

@@ -6,8 +6,10 @@
 //! | module | job |
 //! |---|---|
 //! | [`config`] | experiment files and their sweep axes, into cells |
+//! | [`driver`] | running an experiment into an output directory (locked, resumable, sharded) and merging shards: what `rec-lambda run` and `merge` do |
 //! | [`output`] | `summary.csv`, `curves.csv`, `states.csv`, `manifest.json`; the per-cell parts that let sweeps resume and shards merge |
 
 pub mod config;
+pub mod driver;
 pub mod output;
 pub mod schema;

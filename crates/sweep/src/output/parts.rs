@@ -246,6 +246,9 @@ impl PartStore {
     /// Opens (creating) `out/parts` for `experiment` split into `shards`.
     /// Parts of another configuration, another shard count or another
     /// version of rec-lambda are refused, or with `force` deleted.
+    ///
+    /// Two processes must not open the same directory at once: the sweep
+    /// driver holds [`crate::driver::DirLock`] on `out` while it works.
     pub fn open(out: &Path, experiment: &Experiment, shards: usize, force: bool) -> Result<Self, PartsError> {
         let dir = out.join("parts");
         let config_hash = config_hash(experiment);
@@ -413,17 +416,6 @@ fn describe_missing(items: &[WorkItem], shards: usize) -> String {
         shard_list.join(", "),
         cells.join(", ")
     )
-}
-
-/// Each cell's record for the manifest: whether any of its parts was
-/// computed now (`fresh[i]` belongs to `parts[i]`) and their total wall time.
-pub fn cell_records(cells: usize, parts: &[Part], fresh: &[bool]) -> Vec<super::CellRecord> {
-    (0..cells)
-        .map(|cell| {
-            let mine = || parts.iter().zip(fresh).filter(move |(p, _)| p.item.cell == cell);
-            super::CellRecord { computed_now: mine().any(|(_, f)| *f), seconds: mine().map(|(p, _)| p.seconds).sum() }
-        })
-        .collect()
 }
 
 #[cfg(test)]
