@@ -53,8 +53,17 @@ fn assert_same_results(a: &Path, b: &Path) {
     }
 }
 
-fn manifest(out: &Path) -> serde_json::Value {
-    serde_json::from_str(&fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap()
+/// `timing.json`: per cell whether this invocation computed it, and its time.
+fn timing(out: &Path) -> serde_json::Value {
+    serde_json::from_str(&fs::read_to_string(out.join("timing.json")).unwrap()).unwrap()
+}
+
+/// Edits a shard's `parts/config.json`.
+fn edit_config(out: &Path, edit: impl FnOnce(&mut serde_json::Value)) {
+    let path = out.join("parts/config.json");
+    let mut config: serde_json::Value = serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
+    edit(&mut config);
+    fs::write(&path, serde_json::to_vec_pretty(&config).unwrap()).unwrap();
 }
 
 #[test]
@@ -85,15 +94,16 @@ fn a_killed_sweep_resumes_to_the_same_bytes_without_recomputing_finished_cells()
     run(&file, &killed, &[]);
     run(&file, &whole, &[]);
     assert_same_results(&killed, &whole);
-    let cells = manifest(&killed)["cells"].as_array().unwrap().clone();
+    let cells = timing(&killed)["cells"].as_array().unwrap().clone();
     let resumed = cells.iter().filter(|c| c["computed_now"] == false).count();
     assert_eq!(resumed, finished, "exactly the finished cells were taken from disk");
     assert_eq!(cells.len() - resumed, 84 - finished);
+    assert!(cells.iter().all(|c| c["seconds"].as_f64().unwrap() > 0.0), "resumed cells keep their time");
 
     // A third invocation computes nothing.
     run(&file, &killed, &[]);
-    assert!(manifest(&killed)["cells"].as_array().unwrap().iter().all(|c| c["computed_now"] == false));
-    assert_eq!(manifest(&killed)["agent_steps"], 0);
+    assert!(timing(&killed)["cells"].as_array().unwrap().iter().all(|c| c["computed_now"] == false));
+    assert_eq!(timing(&killed)["agent_steps"], 0);
     assert_same_results(&killed, &whole);
 }
 
@@ -110,6 +120,29 @@ fn three_shards_merged_equal_the_single_run() {
     let merged = dir.path().join("merged");
     rec_lambda().arg("merge").args(&shards).arg("--out").arg(&merged).assert().success();
     assert_same_results(&whole, &merged);
+    let cells = timing(&merged)["cells"].as_array().unwrap().clone();
+    assert_eq!(cells.len(), 84);
+    assert!(cells.iter().all(|c| c["computed_now"] == false), "a merge computes nothing");
+    assert_eq!(timing(&merged)["agent_steps"], 84 * 16 * 3000);
+}
+
+#[test]
+#[ignore = "needs manifest.json without the invocation's timing (crates/sweep/src/output/mod.rs)"]
+fn sharded_and_merged_manifest_equals_the_single_run_byte_for_byte() {
+    let (dir, file) = setup();
+    let whole = dir.path().join("whole");
+    run(&file, &whole, &["--threads", "2"]);
+    let shards: Vec<PathBuf> = (1..=2).map(|i| dir.path().join(format!("shard{i}"))).collect();
+    for (i, shard) in shards.iter().enumerate() {
+        run(&file, shard, &["--shard", &format!("{}/2", i + 1), "--threads", "1"]);
+    }
+    let merged = dir.path().join("merged");
+    rec_lambda().arg("merge").args(&shards).arg("--out").arg(&merged).assert().success();
+    let manifest = |out: &Path| fs::read(out.join("manifest.json")).unwrap();
+    assert!(manifest(&whole) == manifest(&merged), "manifest.json differs");
+    // A resumed run writes it unchanged, too.
+    run(&file, &whole, &["--threads", "1"]);
+    assert!(manifest(&whole) == manifest(&merged), "manifest.json of the resumed run differs");
 }
 
 #[test]
@@ -159,6 +192,64 @@ fn a_missing_or_foreign_shard_is_refused_by_name() {
         .assert()
         .failure()
         .stderr(predicate::str::contains("foreign").and(predicate::str::contains("different experiment")));
+    assert!(!merged.exists());
+
+    let nowhere = dir.path().join("nowhere");
+    rec_lambda()
+        .arg("merge")
+        .args(&shards[..2])
+        .arg(&nowhere)
+        .arg("--out")
+        .arg(&merged)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("nowhere").and(predicate::str::contains("not an output directory")));
+    assert!(!merged.exists());
+}
+
+#[test]
+fn shards_of_another_version_or_a_changed_configuration_are_refused_by_name() {
+    let (dir, file) = setup();
+    let one = ["--set", "agent.lambda=0.5", "--runs", "2"];
+    let shards: Vec<PathBuf> = (1..=2).map(|i| dir.path().join(format!("shard{i}"))).collect();
+    for (i, shard) in shards.iter().enumerate() {
+        let index = format!("{}/2", i + 1);
+        let mut args = one.to_vec();
+        args.extend(["--shard", &index]);
+        run(&file, shard, &args);
+    }
+    let merged = dir.path().join("merged");
+    let merge = || rec_lambda().arg("merge").args(&shards).arg("--out").arg(&merged).assert();
+
+    edit_config(&shards[1], |c| c["crate_version"] = "0.0.0-other".into());
+    merge().failure().stderr(
+        predicate::str::contains("shard2")
+            .and(predicate::str::contains("rec-lambda 0.0.0-other"))
+            .and(predicate::str::contains(env!("CARGO_PKG_VERSION"))),
+    );
+    assert!(!merged.exists());
+    // Nor does a run resume into it.
+    rec_lambda()
+        .arg("run")
+        .arg(&file)
+        .arg("--out")
+        .arg(&shards[1])
+        .args(one)
+        .args(["--shard", "2/2"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("0.0.0-other").and(predicate::str::contains("--force")));
+    edit_config(&shards[1], |c| c["crate_version"] = env!("CARGO_PKG_VERSION").into());
+
+    // The stored configuration no longer hashes as recorded: as after a
+    // change of what a setting means.
+    for shard in &shards {
+        edit_config(shard, |c| {
+            let text = c["experiment"].as_str().unwrap().replace("steps = 3000", "steps = 3001");
+            c["experiment"] = text.into();
+        });
+    }
+    merge().failure().stderr(predicate::str::contains("shard1").and(predicate::str::contains("no longer hashes")));
     assert!(!merged.exists());
 }
 
