@@ -1,21 +1,23 @@
 //! The claim checker on synthetic summaries built to agree and to disagree,
 //! so a checker that always says "agrees" fails here.
 
+use rec_lambda::experiment::PolicyKind;
 use rec_lambda_report::claims::{self, Verdict, spearman};
-use rec_lambda_report::results::ResultsTable;
+use rec_lambda_report::results::{ResultsError, ResultsTable};
 
-const POLICIES: [&str; 4] = ["egreedy", "softmax", "mbe", "vdbe-softmax"];
+use PolicyKind::{Egreedy, Mbe, Softmax, VdbeSoftmax};
 
 /// A robot summary whose mean is `mean(policy, alpha, lambda)`, sem 0.01.
-fn robot(mean: impl Fn(&str, f64, f64) -> f64) -> ResultsTable {
+fn robot(mean: impl Fn(PolicyKind, f64, f64) -> f64) -> ResultsTable {
     let mut text = String::from("env,policy,control,alpha,lambda,gamma,runs,mean,sem,ci95_low,ci95_high\n");
-    for policy in POLICIES {
+    for policy in PolicyKind::ALL {
         for alpha in [0.1, 1.0] {
             for k in 0..=4 {
                 let lambda = k as f64 / 4.0;
                 let m = mean(policy, alpha, lambda);
                 text += &format!(
-                    "crawler,{policy},rec-local,{alpha},{lambda},0.95,1000,{m},0.01,{},{}\n",
+                    "crawler,{},rec-local,{alpha},{lambda},0.95,1000,{m},0.01,{},{}\n",
+                    policy.name(),
                     m - 0.02,
                     m + 0.02
                 );
@@ -31,8 +33,8 @@ fn verdict(claims: &[claims::Claim], id: &str) -> Verdict {
 
 /// The paper's picture: at α = 0.1 reward rises with λ; α = 1 is higher and
 /// flat; VDBE-Softmax is best at α = 1.
-fn as_the_paper_says(policy: &str, alpha: f64, lambda: f64) -> f64 {
-    if alpha < 0.5 { 0.5 + lambda } else { 3.0 + 0.05 * lambda + if policy == "vdbe-softmax" { 0.5 } else { 0.0 } }
+fn as_the_paper_says(policy: PolicyKind, alpha: f64, lambda: f64) -> f64 {
+    if alpha < 0.5 { 0.5 + lambda } else { 3.0 + 0.05 * lambda + if policy == VdbeSoftmax { 0.5 } else { 0.0 } }
 }
 
 #[test]
@@ -49,8 +51,8 @@ fn figure2_claims_agree_with_a_summary_built_to_agree() {
 fn figure2_claims_disagree_with_a_summary_built_to_disagree() {
     // The opposite: reward falls with λ at α = 0.1, α = 1 is worse and steep,
     // and VDBE-Softmax is the worst.
-    let opposite = |policy: &str, alpha: f64, lambda: f64| {
-        if alpha < 0.5 { 2.0 - lambda } else { 1.0 - 3.0 * lambda - if policy == "vdbe-softmax" { 0.5 } else { 0.0 } }
+    let opposite = |policy: PolicyKind, alpha: f64, lambda: f64| {
+        if alpha < 0.5 { 2.0 - lambda } else { 1.0 - 3.0 * lambda - if policy == VdbeSoftmax { 0.5 } else { 0.0 } }
     };
     let claims = claims::figure2(&robot(opposite)).unwrap();
     for id in
@@ -63,7 +65,7 @@ fn figure2_claims_disagree_with_a_summary_built_to_disagree() {
 #[test]
 fn figure2_claims_are_not_resolved_within_noise() {
     // Everything equal up to 0.001 with sem 0.01: no claimed difference is visible.
-    let flat = |_: &str, _: f64, lambda: f64| 1.0 + 0.001 * lambda;
+    let flat = |_: PolicyKind, _: f64, lambda: f64| 1.0 + 0.001 * lambda;
     let claims = claims::figure2(&robot(flat)).unwrap();
     assert_eq!(verdict(&claims, "fig2-low-alpha-lambda"), Verdict::NotResolved);
     assert_eq!(verdict(&claims, "fig2-high-alpha-better"), Verdict::NotResolved);
@@ -72,8 +74,8 @@ fn figure2_claims_are_not_resolved_within_noise() {
 
 #[test]
 fn one_policy_against_the_claim_makes_it_disagree() {
-    let mixed = |policy: &str, alpha: f64, lambda: f64| {
-        if policy == "mbe" && alpha < 0.5 { 2.0 - lambda } else { as_the_paper_says(policy, alpha, lambda) }
+    let mixed = |policy: PolicyKind, alpha: f64, lambda: f64| {
+        if policy == Mbe && alpha < 0.5 { 2.0 - lambda } else { as_the_paper_says(policy, alpha, lambda) }
     };
     let claims = claims::figure2(&robot(mixed)).unwrap();
     assert_eq!(verdict(&claims, "fig2-low-alpha-lambda"), Verdict::Disagrees);
@@ -82,16 +84,17 @@ fn one_policy_against_the_claim_makes_it_disagree() {
 }
 
 /// A two-goal summary with the given return and left-goal rate per (policy, λ).
-fn car(values: impl Fn(&str, f64) -> (f64, f64)) -> ResultsTable {
+fn car(values: impl Fn(PolicyKind, f64) -> (f64, f64)) -> ResultsTable {
     let mut text = String::from(
         "env,policy,control,alpha,lambda,gamma,runs,mean,sem,ci95_low,ci95_high,right_goal_rate,right_goal_rate_sem,left_goal_rate,left_goal_rate_sem\n",
     );
-    for policy in POLICIES {
+    for policy in PolicyKind::ALL {
         for k in 0..=10 {
             let lambda = k as f64 / 10.0;
             let (ret, left) = values(policy, lambda);
             text += &format!(
-                "two-goal-mountain-car,{policy},rec-global,0.5,{lambda},1,200,{ret},1,{},{},0.1,0.01,{left},0.01\n",
+                "two-goal-mountain-car,{},rec-global,0.5,{lambda},1,200,{ret},1,{},{},0.1,0.01,{left},0.01\n",
+                policy.name(),
                 ret - 2.0,
                 ret + 2.0
             );
@@ -102,11 +105,11 @@ fn car(values: impl Fn(&str, f64) -> (f64, f64)) -> ResultsTable {
 
 #[test]
 fn figure3_claims_agree_and_disagree() {
-    let paper = |policy: &str, lambda: f64| {
+    let paper = |policy: PolicyKind, lambda: f64| {
         let ret = match policy {
-            "mbe" => -100.0 - 100.0 * lambda,
-            "vdbe-softmax" => -100.0 - 200.0 * (lambda - 0.4).abs(),
-            _ => -150.0,
+            Mbe => -100.0 - 100.0 * lambda,
+            VdbeSoftmax => -100.0 - 200.0 * (lambda - 0.4).abs(),
+            Egreedy | Softmax => -150.0,
         };
         (ret, 0.3 + 0.5 * lambda)
     };
@@ -114,11 +117,11 @@ fn figure3_claims_agree_and_disagree() {
     for c in &claims {
         assert_eq!(c.verdict, Verdict::Agrees, "{}: {:?}", c.id, c.evidence);
     }
-    let opposite = |policy: &str, lambda: f64| {
+    let opposite = |policy: PolicyKind, lambda: f64| {
         let ret = match policy {
-            "mbe" => -200.0 + 100.0 * lambda,
-            "vdbe-softmax" => -300.0 + 200.0 * (lambda - 0.4).abs(),
-            _ => -150.0,
+            Mbe => -200.0 + 100.0 * lambda,
+            VdbeSoftmax => -300.0 + 200.0 * (lambda - 0.4).abs(),
+            Egreedy | Softmax => -150.0,
         };
         (ret, 0.8 - 0.5 * lambda)
     };
@@ -152,7 +155,21 @@ fn robustness_compares_policy_spread_with_fixed_value_spread() {
         ResultsTable::parse("fixed/summary.csv", &text).unwrap()
     };
     assert_eq!(claims::robustness(&rec, &[fixed(0.5)]).unwrap().verdict, Verdict::Agrees);
-    let varied = robot(|policy, _, _| if policy == "mbe" { 3.0 } else { 1.0 });
+    let varied = robot(|policy, _, _| if policy == Mbe { 3.0 } else { 1.0 });
     assert_eq!(claims::robustness(&varied, &[fixed(0.5)]).unwrap().verdict, Verdict::Disagrees);
     assert_eq!(claims::robustness(&rec, &[]).unwrap().verdict, Verdict::NotResolved);
+}
+
+#[test]
+fn a_policy_name_the_core_does_not_know_is_an_error() {
+    let summary = ResultsTable::parse(
+        "summary.csv",
+        "env,policy,control,alpha,lambda,gamma,runs,mean,sem,ci95_low,ci95_high\n\
+         crawler,egreedy,rec-local,0.1,0,0.95,10,1,0.1,0.8,1.2\n\
+         crawler,greedy,rec-local,0.1,0,0.95,10,1,0.1,0.8,1.2\n",
+    )
+    .unwrap();
+    let error = claims::figure2(&summary).unwrap_err();
+    assert!(matches!(&error, ResultsError::UnknownPolicy { row: 1, value, .. } if value == "greedy"), "{error}");
+    assert!(error.to_string().contains("egreedy, softmax, mbe, vdbe-softmax"), "{error}");
 }

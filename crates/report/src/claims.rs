@@ -17,9 +17,10 @@
 //! assert_eq!(compare(Point { mean: 1.05, sem: 0.1 }, worse).verdict(), Verdict::NotResolved);
 //! ```
 
-use std::collections::BTreeMap;
+use std::collections::HashMap;
 use std::fmt;
 
+use rec_lambda::experiment::PolicyKind;
 use rec_lambda_sweep::schema::{MEAN, Notation, sem_column};
 
 use crate::results::{ResultsError, ResultsTable};
@@ -159,39 +160,45 @@ pub fn spearman(ys: &[f64]) -> f64 {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sweep {
     /// `(policy, alpha) ↦ [(λ, point)]`, λ ascending.
-    pub curves: BTreeMap<(String, String), Vec<(f64, Point)>>,
+    pub curves: HashMap<(PolicyKind, String), Vec<(f64, Point)>>,
     /// Policies in first-appearance order.
-    pub policies: Vec<String>,
+    pub policies: Vec<PolicyKind>,
 }
 
 impl Sweep {
-    /// Reads `metric` (and `<metric>_sem`, or `sem` for `mean`) from a summary.
+    /// Reads `metric` (and its standard error, [`sem_column`]) from a summary.
+    ///
+    /// # Errors
+    ///
+    /// The summary lacks the `policy`, `alpha` or `lambda` column, `metric`
+    /// or its standard-error column; a cell of those that should be a number
+    /// is not; a `policy` cell names no policy ([`ResultsError::UnknownPolicy`]).
     pub fn from_summary(table: &ResultsTable, metric: &str) -> Result<Self, ResultsError> {
         let sem_column = sem_column(metric);
-        let mut curves: BTreeMap<(String, String), Vec<(f64, Point)>> = BTreeMap::new();
+        let mut curves: HashMap<(PolicyKind, String), Vec<(f64, Point)>> = HashMap::new();
         for row in 0..table.len() {
-            let key = (table.text(row, "policy")?.to_string(), table.text(row, "alpha")?.to_string());
+            let key = (table.policy(row)?, table.text(row, "alpha")?.to_string());
             let point = Point { mean: table.number(row, metric)?, sem: table.number(row, &sem_column)? };
             curves.entry(key).or_default().push((table.number(row, "lambda")?, point));
         }
         for curve in curves.values_mut() {
             curve.sort_by(|a, b| a.0.total_cmp(&b.0));
         }
-        Ok(Self { curves, policies: table.distinct("policy")? })
+        Ok(Self { curves, policies: table.policies()? })
     }
 
     /// The curve of `policy` at `alpha`.
-    pub fn curve(&self, policy: &str, alpha: &str) -> Option<&[(f64, Point)]> {
-        self.curves.get(&(policy.to_string(), alpha.to_string())).map(Vec::as_slice)
+    pub fn curve(&self, policy: PolicyKind, alpha: &str) -> Option<&[(f64, Point)]> {
+        self.curves.get(&(policy, alpha.to_string())).map(Vec::as_slice)
     }
 
     /// The point at λ = `lambda`.
-    pub fn at(&self, policy: &str, alpha: &str, lambda: f64) -> Option<Point> {
+    pub fn at(&self, policy: PolicyKind, alpha: &str, lambda: f64) -> Option<Point> {
         self.curve(policy, alpha)?.iter().find(|(l, _)| *l == lambda).map(|&(_, p)| p)
     }
 
     /// The λ-averaged point of a curve.
-    pub fn average(&self, policy: &str, alpha: &str) -> Option<Point> {
+    pub fn average(&self, policy: PolicyKind, alpha: &str) -> Option<Point> {
         let points: Vec<Point> = self.curve(policy, alpha)?.iter().map(|&(_, p)| p).collect();
         Some(Point::average(&points))
     }
@@ -225,9 +232,9 @@ fn rises(curve: &[(f64, Point)]) -> (Verdict, String) {
     let rho = spearman(&curve.iter().map(|(_, p)| p.mean).collect::<Vec<_>>());
     let verdict = match diff.verdict() {
         Verdict::Disagrees => Verdict::Disagrees,
-        _ if rho <= 0.0 => Verdict::Disagrees,
+        Verdict::Agrees | Verdict::NotResolved if rho <= 0.0 => Verdict::Disagrees,
         Verdict::Agrees if rho >= 0.7 => Verdict::Agrees,
-        _ => Verdict::NotResolved,
+        Verdict::Agrees | Verdict::NotResolved => Verdict::NotResolved,
     };
     let peak = curve.iter().max_by(|a, b| a.1.mean.total_cmp(&b.1.mean)).expect("a curve has points");
     let text = format!(
@@ -245,6 +252,10 @@ fn rises(curve: &[(f64, Point)]) -> (Verdict, String) {
 }
 
 /// The claims about Figure 2 (the robot) from a REC-local summary.
+///
+/// # Errors
+///
+/// As [`Sweep::from_summary`] for `mean`.
 pub fn figure2(summary: &ResultsTable) -> Result<Vec<Claim>, ResultsError> {
     let sweep = Sweep::from_summary(summary, MEAN)?;
     let (low, high) = ("0.1", "1");
@@ -297,27 +308,41 @@ pub fn figure2(summary: &ResultsTable) -> Result<Vec<Claim>, ResultsError> {
         "Robot, α = 1.0: VDBE-Softmax is a bit better than the others.",
         "At α = 1, VDBE-Softmax's λ-averaged mean exceeds each other policy's beyond chance.",
     );
-    let others: Vec<String> = sweep.policies.iter().filter(|p| *p != "vdbe-softmax").cloned().collect();
-    match sweep.average("vdbe-softmax", high) {
+    let vdbe_softmax = PolicyKind::VdbeSoftmax;
+    let others: Vec<PolicyKind> = sweep.policies.iter().copied().filter(|&p| p != vdbe_softmax).collect();
+    match sweep.average(vdbe_softmax, high) {
         Some(vdbe) if !others.is_empty() => {
-            let mut evidence = vec![format!("vdbe-softmax: {vdbe}")];
+            let mut evidence = vec![format!("{}: {vdbe}", vdbe_softmax.name())];
             let mut verdicts = Vec::new();
-            for other in &others {
+            for &other in &others {
                 if let Some(point) = sweep.average(other, high) {
                     let d = compare(vdbe, point);
                     verdicts.push(d.verdict());
-                    evidence.push(format!("vs {other}: {point} (z = {:.1})", d.z()));
+                    evidence.push(format!("vs {}: {point} (z = {:.1})", other.name(), d.z()));
                 }
             }
             claims.push(Claim { id, statement, criterion, evidence, verdict: Verdict::all(verdicts) });
         }
-        _ => claims.push(missing(id, statement, criterion, "vdbe-softmax and another policy at α = 1")),
+        _ => {
+            let what = format!("{} and another policy at α = 1", vdbe_softmax.name());
+            claims.push(missing(id, statement, criterion, &what));
+        }
     }
     Ok(claims)
 }
 
 /// The claim "REC-local is robust" from the REC summary and one fixed-control
 /// summary per policy (each with a `value` column).
+///
+/// # Errors
+///
+/// As [`Sweep::from_summary`] for `mean` on `rec`; a fixed summary lacks the
+/// `policy`, `alpha`, `lambda`, `value` or `mean` column, has a `mean` that
+/// is not a number or a `policy` that names no policy.
+///
+/// # Panics
+///
+/// If a fixed summary has no rows.
 pub fn robustness(rec: &ResultsTable, fixed: &[ResultsTable]) -> Result<Claim, ResultsError> {
     let (id, statement, criterion) = (
         "fig2-rec-robust",
@@ -332,8 +357,8 @@ pub fn robustness(rec: &ResultsTable, fixed: &[ResultsTable]) -> Result<Claim, R
     let mut evidence = Vec::new();
     for alpha in rec.distinct("alpha")? {
         let lambdas: Vec<String> = fixed[0].distinct("lambda")?;
-        let shared = |table: &ResultsTable, policy: &str, value: Option<&str>| -> Result<f64, ResultsError> {
-            let mut rows = table.filter("policy", policy)?.filter("alpha", &alpha)?;
+        let shared = |table: &ResultsTable, policy: PolicyKind, value: Option<&str>| -> Result<f64, ResultsError> {
+            let mut rows = table.filter("policy", policy.name())?.filter("alpha", &alpha)?;
             if let Some(v) = value {
                 rows = rows.filter("value", v)?;
             }
@@ -348,18 +373,19 @@ pub fn robustness(rec: &ResultsTable, fixed: &[ResultsTable]) -> Result<Claim, R
             }
             Ok(sum / n)
         };
-        let rec_means: Vec<f64> = rec_sweep.policies.iter().map(|p| shared(rec, p, None)).collect::<Result<_, _>>()?;
+        let rec_means: Vec<f64> = rec_sweep.policies.iter().map(|&p| shared(rec, p, None)).collect::<Result<_, _>>()?;
         let rec_spread = spread(&rec_means);
         let mut fixed_spreads = Vec::new();
         for table in fixed {
-            let policy = table.text(0, "policy")?.to_string();
+            let policy = table.policy(0)?;
             let means: Vec<f64> =
-                table.distinct("value")?.iter().map(|v| shared(table, &policy, Some(v))).collect::<Result<_, _>>()?;
+                table.distinct("value")?.iter().map(|v| shared(table, policy, Some(v))).collect::<Result<_, _>>()?;
             fixed_spreads.push((policy, spread(&means)));
         }
         let smallest = fixed_spreads.iter().map(|(_, s)| *s).fold(f64::INFINITY, f64::min);
         verdicts.push(if rec_spread < smallest { Verdict::Agrees } else { Verdict::Disagrees });
-        let fixed_text: Vec<String> = fixed_spreads.iter().map(|(p, s)| format!("{p} {}", significant(*s))).collect();
+        let fixed_text: Vec<String> =
+            fixed_spreads.iter().map(|(p, s)| format!("{} {}", p.name(), significant(*s))).collect();
         evidence.push(format!(
             "α = {alpha}: REC spread across policies {} vs fixed-value spread {}",
             significant(rec_spread),
@@ -374,6 +400,10 @@ fn spread(values: &[f64]) -> f64 {
 }
 
 /// The claims about Figure 3 (two-goal mountain car) from a REC-global summary.
+///
+/// # Errors
+///
+/// As [`Sweep::from_summary`] for `mean` and `left_goal_rate`.
 pub fn figure3(summary: &ResultsTable) -> Result<Vec<Claim>, ResultsError> {
     let returns = Sweep::from_summary(summary, MEAN)?;
     let left = Sweep::from_summary(summary, "left_goal_rate")?;
@@ -392,13 +422,13 @@ pub fn figure3(summary: &ResultsTable) -> Result<Vec<Claim>, ResultsError> {
         "Mountain car: for MBE traces hurt.",
         "MBE's mean return at λ = 0 exceeds its average over all λ > 0 beyond chance.",
     );
-    let mbe = returns.curve("mbe", &alpha).filter(|c| c.len() > 1 && c[0].0 == 0.0);
+    let mbe = returns.curve(PolicyKind::Mbe, &alpha).filter(|c| c.len() > 1 && c[0].0 == 0.0);
     let without = mbe.map(|c| ("λ = 0".to_string(), c[0].1));
     let with = mbe
         .map(|c| ("λ > 0 averaged".to_string(), Point::average(&c[1..].iter().map(|&(_, p)| p).collect::<Vec<_>>())));
     claims.push(exceeds(id, statement, criterion, without, with));
 
-    let vdbe = |lambda: f64| returns.at("vdbe-softmax", &alpha, lambda).map(|p| (format!("λ = {lambda}"), p));
+    let vdbe = |lambda: f64| returns.at(PolicyKind::VdbeSoftmax, &alpha, lambda).map(|p| (format!("λ = {lambda}"), p));
     let (id, statement, criterion) = (
         "fig3-vdbe-middle-lambda",
         "Mountain car: VDBE-Softmax improves for 0.3 < λ < 0.5.",
@@ -440,19 +470,20 @@ fn per_policy(
     id: &'static str,
     statement: &'static str,
     criterion: &'static str,
-    check: impl Fn(&str) -> Option<(Verdict, String)>,
+    check: impl Fn(PolicyKind) -> Option<(Verdict, String)>,
 ) -> Claim {
     let mut verdicts = Vec::new();
     let mut evidence = Vec::new();
-    for policy in &sweep.policies {
+    for &policy in &sweep.policies {
+        let name = policy.name();
         match check(policy) {
             Some((verdict, text)) => {
                 verdicts.push(verdict);
-                evidence.push(format!("{policy}: {text} → {verdict}"));
+                evidence.push(format!("{name}: {text} → {verdict}"));
             }
             None => {
                 verdicts.push(Verdict::NotResolved);
-                evidence.push(format!("{policy}: no data"));
+                evidence.push(format!("{name}: no data"));
             }
         }
     }

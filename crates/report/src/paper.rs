@@ -10,6 +10,8 @@ use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
 
+use rec_lambda::experiment::PolicyKind;
+use rec_lambda::policy::ParameterScale;
 use rec_lambda_sweep::schema::{END, MEAN, RUNS, SEM};
 
 use crate::claims::{self, Claim, Point, Verdict, compare};
@@ -53,6 +55,22 @@ impl Paper {
             Paper::Figure3 => "Two-goal mountain car (Figure 3)",
         }
     }
+
+    /// The task, at the start of a figure title.
+    fn task(self) -> &'static str {
+        match self {
+            Paper::Figure2 => "Crawling robot",
+            Paper::Figure3 => "Two-goal car",
+        }
+    }
+
+    /// What `mean` is, as a y axis label.
+    fn mean_label(self) -> &'static str {
+        match self {
+            Paper::Figure2 => "average reward per step",
+            Paper::Figure3 => "mean return per episode",
+        }
+    }
 }
 
 /// A problem reading results or drawing.
@@ -83,28 +101,43 @@ pub struct Figure {
     pub caption: String,
 }
 
-/// The fixed-parameter grids (value space) of the beyond-the-paper sweeps, per policy (our choice).
+/// The fixed-parameter grid (value space: ε, τ or φ) of `policy`'s
+/// beyond-the-paper sweep (our choice).
+pub fn fixed_grid(policy: PolicyKind) -> &'static [f64] {
+    match policy {
+        PolicyKind::Egreedy | PolicyKind::Mbe => &[0.01, 0.05, 0.1, 0.2, 0.5],
+        PolicyKind::Softmax => &[0.1, 1.0, 5.0, 10.0, 50.0],
+        PolicyKind::VdbeSoftmax => &[0.01, 0.1, 1.0, 10.0, 100.0],
+    }
+}
+
+/// [`fixed_grid`] of the policy named `policy`, for the command line, which
+/// has the names.
+///
+/// # Panics
+///
+/// If `policy` is not the name of a [`PolicyKind`].
 pub fn fixed_values(policy: &str) -> &'static [f64] {
-    match policy {
-        "softmax" => &[0.1, 1.0, 5.0, 10.0, 50.0],
-        "vdbe-softmax" => &[0.01, 0.1, 1.0, 10.0, 100.0],
-        _ => &[0.01, 0.05, 0.1, 0.2, 0.5],
-    }
+    let kind = PolicyKind::from_name(policy).unwrap_or_else(|| panic!("`{policy}` is not a policy name"));
+    fixed_grid(kind)
 }
 
-/// The parameter a policy's fixed value is, for labels.
-fn parameter_name(policy: &str) -> &'static str {
-    match policy {
-        "softmax" => "τ",
-        "vdbe-softmax" => "φ",
-        _ => "ε",
-    }
-}
-
-/// The policies of the paper, in its order.
+/// The names of [`PolicyKind::ALL`], in the paper's order, for the command
+/// line, which passes them on as settings (a test keeps the two equal).
 pub const POLICIES: [&str; 4] = ["egreedy", "softmax", "mbe", "vdbe-softmax"];
 
+/// The results directory of `policy`'s fixed-parameter sweep.
+fn fixed_dir(dir: &Path, policy: PolicyKind) -> PathBuf {
+    dir.join(format!("fixed-{}", policy.name()))
+}
+
 /// Draws every figure of `paper` from `dir` into `dir/figures/`.
+///
+/// # Errors
+///
+/// A results file of `dir` is missing, unreadable or lacks a column or
+/// number a figure needs ([`ReportError::Results`]); a figure cannot be drawn
+/// or written ([`ReportError::Plot`]).
 pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError> {
     let rec = dir.join("rec");
     let summary = ResultsTable::summary(&rec)?;
@@ -186,29 +219,30 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
             }
         }
     }
-    for policy in POLICIES {
-        let fixed_dir = dir.join(format!("fixed-{policy}"));
+    for policy in PolicyKind::ALL {
+        let fixed_dir = fixed_dir(dir, policy);
         if !fixed_dir.join("summary.csv").exists() {
             continue;
         }
         let fixed = ResultsTable::summary(&fixed_dir)?;
         let fixed_runs = fixed.number(0, RUNS)? as u64;
-        let task = if paper == Paper::Figure2 { "Crawling robot" } else { "Two-goal car" };
-        let title = format!("{task}, {policy}, fixed {} ({fixed_runs} runs)", parameter_name(policy));
-        let mut figure = LineFigure::new("lambda", MEAN)
+        let (name, symbol) = (policy.name(), policy.parameter_symbol());
+        let title = format!("{}, {name}, fixed {symbol} ({fixed_runs} runs)", paper.task());
+        let figure = LineFigure::new("lambda", MEAN)
             .series("value")
             .title(&title)
             .x_label("λ (trace decay)")
-            .y_label(if paper == Paper::Figure2 { "average reward per step" } else { "mean return per episode" });
-        if paper == Paper::Figure2 {
-            figure = figure.panels("alpha");
-        }
-        let caption =
-            format!("Beyond the paper: {policy} with a fixed {}, one line per value.", parameter_name(policy));
-        draw(figure, &fixed, &format!("{}-fixed-{policy}", paper.name()), caption)?;
+            .y_label(paper.mean_label());
+        let figure = match paper {
+            Paper::Figure2 => figure.panels("alpha"),
+            Paper::Figure3 => figure,
+        };
+        let caption = format!("Beyond the paper: {name} with a fixed {symbol}, one line per value.");
+        draw(figure, &fixed, &format!("{}-fixed-{name}", paper.name()), caption)?;
     }
-    if paper == Paper::Figure2 {
-        figures.extend(draw_heat_maps(dir, &summary, &last_lambda)?);
+    match paper {
+        Paper::Figure2 => figures.extend(draw_heat_maps(dir, &summary, &last_lambda)?),
+        Paper::Figure3 => {}
     }
     Ok(figures)
 }
@@ -218,34 +252,34 @@ fn draw_heat_maps(dir: &Path, summary: &ResultsTable, lambda: &str) -> Result<Ve
     let states = ResultsTable::read(dir.join("rec").join("states.csv"))?;
     let alpha = summary.distinct("alpha")?.last().cloned().unwrap_or_default();
     let mut figures = Vec::new();
-    for policy in POLICIES {
-        let rows = states.filter("policy", policy)?.filter("alpha", &alpha)?.filter("lambda", lambda)?;
+    for policy in PolicyKind::ALL {
+        let name = policy.name();
+        let rows = states.filter("policy", name)?.filter("alpha", &alpha)?.filter("lambda", lambda)?;
         if rows.len() != 25 {
             continue;
         }
-        let mu = match parameter_name(policy) {
-            "ε" => "μ(s) of ε",
-            "τ" => "μ(s) of log τ",
-            _ => "μ(s) of log φ",
+        // REC-local's μ(s) is in θ space: the parameter or its log.
+        let mu = match policy.scale() {
+            ParameterScale::Linear => format!("μ(s) of {}", policy.parameter_symbol()),
+            ParameterScale::Log => format!("μ(s) of log {}", policy.parameter_symbol()),
         };
-        let mut maps = vec![("mu", mu)];
-        if policy == "vdbe-softmax" {
-            maps.push(("epsilon", "VDBE's ε(s)"));
-        }
+        // VDBE-Softmax also learns ε(s).
+        let maps = match policy {
+            PolicyKind::VdbeSoftmax => vec![("mu", mu.as_str()), ("epsilon", "VDBE's ε(s)")],
+            PolicyKind::Egreedy | PolicyKind::Softmax | PolicyKind::Mbe => vec![("mu", mu.as_str())],
+        };
         for (metric, label) in maps {
             let values: Vec<f64> = (0..25).map(|r| rows.number(r, metric)).collect::<Result<_, _>>()?;
             let labels = HeatMapLabels {
-                title: format!("{policy}: {label} (α = {alpha}, λ = {lambda})"),
+                title: format!("{name}: {label} (α = {alpha}, λ = {lambda})"),
                 value: format!("{label}, mean over runs at the end"),
                 rows: "row (elbow joint; UP decreases)".into(),
                 cols: "column (arm joint; LEFT decreases)".into(),
             };
-            let stem = format!("fig2-{metric}-{policy}");
+            let stem = format!("fig2-{metric}-{name}");
             heatmap(&values, 5, 5, &labels, &dir.join("figures").join(&stem))?;
-            figures.push(Figure {
-                png: format!("figures/{stem}.png"),
-                caption: format!("Heat map: {label} of {policy}."),
-            });
+            figures
+                .push(Figure { png: format!("figures/{stem}.png"), caption: format!("Heat map: {label} of {name}.") });
         }
     }
     Ok(figures)
@@ -256,16 +290,17 @@ fn draw_heat_maps(dir: &Path, summary: &ResultsTable, lambda: &str) -> Result<Ve
 fn rec_versus_fixed(dir: &Path, rec: &ResultsTable) -> Result<(Vec<String>, String), ResultsError> {
     let mut rows = Vec::new();
     let (mut wins, mut losses, mut ties) = (0, 0, 0);
-    for policy in POLICIES {
-        let fixed_dir = dir.join(format!("fixed-{policy}"));
+    for policy in PolicyKind::ALL {
+        let fixed_dir = fixed_dir(dir, policy);
         if !fixed_dir.join("summary.csv").exists() {
             continue;
         }
         let fixed = ResultsTable::summary(&fixed_dir)?;
+        let name = policy.name();
         for alpha in fixed.distinct("alpha")? {
             for lambda in fixed.distinct("lambda")? {
                 let here = fixed.filter("alpha", &alpha)?.filter("lambda", &lambda)?;
-                let rec_row = rec.filter("policy", policy)?.filter("alpha", &alpha)?.filter("lambda", &lambda)?;
+                let rec_row = rec.filter("policy", name)?.filter("alpha", &alpha)?.filter("lambda", &lambda)?;
                 if here.is_empty() || rec_row.is_empty() {
                     continue;
                 }
@@ -291,8 +326,8 @@ fn rec_versus_fixed(dir: &Path, rec: &ResultsTable) -> Result<(Vec<String>, Stri
                     Verdict::NotResolved => "no significant difference",
                 };
                 rows.push(format!(
-                    "| {policy} | {alpha} | {lambda} | {rec_point} | {} = {} | {best_point} | {:.1} | {outcome} |",
-                    parameter_name(policy),
+                    "| {name} | {alpha} | {lambda} | {rec_point} | {} = {} | {best_point} | {:.1} | {outcome} |",
+                    policy.parameter_symbol(),
                     here.text(best, "value")?,
                     d.z()
                 ));
@@ -309,14 +344,19 @@ fn rec_versus_fixed(dir: &Path, rec: &ResultsTable) -> Result<(Vec<String>, Stri
 }
 
 /// Checks the claims of `paper` on the results in `dir`.
+///
+/// # Errors
+///
+/// A summary of `dir` is missing or unreadable, or lacks a column or number
+/// a claim needs (see [`claims`]).
 pub fn check_claims(dir: &Path, paper: Paper) -> Result<Vec<Claim>, ResultsError> {
     let rec = ResultsTable::summary(dir.join("rec"))?;
     match paper {
         Paper::Figure2 => {
             let mut all = claims::figure2(&rec)?;
-            let fixed: Vec<ResultsTable> = POLICIES
-                .iter()
-                .map(|p| dir.join(format!("fixed-{p}")))
+            let fixed: Vec<ResultsTable> = PolicyKind::ALL
+                .into_iter()
+                .map(|p| fixed_dir(dir, p))
                 .filter(|d| d.join("summary.csv").exists())
                 .map(ResultsTable::summary)
                 .collect::<Result<_, _>>()?;
@@ -345,6 +385,11 @@ pub struct Setup {
 }
 
 /// Draws the figures, checks the claims and writes `dir/report.md`.
+///
+/// # Errors
+///
+/// As [`draw_figures`] and [`check_claims`]; `dir/rec/manifest.json` cannot
+/// be read, or `dir/report.md` cannot be written ([`ReportError::Io`]).
 pub fn write_report(dir: &Path, paper: Paper, setup: &Setup) -> Result<PathBuf, ReportError> {
     let figures = draw_figures(dir, paper)?;
     let claims = check_claims(dir, paper)?;
@@ -438,7 +483,7 @@ fn numbers_table(rec: &ResultsTable, paper: Paper) -> Result<String, ResultsErro
                 lambdas.iter().map(|l| format!("λ = {l}")).collect::<Vec<_>>().join(" | ")
             );
             let _ = writeln!(md, "|---|{}", "---|".repeat(lambdas.len()));
-            for policy in &sweep.policies {
+            for &policy in &sweep.policies {
                 let cells: Vec<String> = lambdas
                     .iter()
                     .map(|l| {
@@ -448,10 +493,23 @@ fn numbers_table(rec: &ResultsTable, paper: Paper) -> Result<String, ResultsErro
                             .map_or("–".into(), |p| p.to_string())
                     })
                     .collect();
-                let _ = writeln!(md, "| {policy} | {} |", cells.join(" | "));
+                let _ = writeln!(md, "| {} | {} |", policy.name(), cells.join(" | "));
             }
             md.push('\n');
         }
     }
     Ok(md)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_command_line_names_are_the_policies() {
+        assert_eq!(POLICIES, PolicyKind::ALL.map(PolicyKind::name));
+        for name in POLICIES {
+            assert_eq!(fixed_values(name), fixed_grid(PolicyKind::from_name(name).unwrap()));
+        }
+    }
 }

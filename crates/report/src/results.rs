@@ -10,6 +10,12 @@
 use std::fs::File;
 use std::path::{Path, PathBuf};
 
+use rec_lambda::experiment::PolicyKind;
+
+/// The settings column that names a cell's policy (the key
+/// `exploration.policy`).
+const POLICY: &str = "policy";
+
 /// A problem reading a results file or looking something up in it. Every
 /// variant names the file.
 #[derive(Debug, thiserror::Error)]
@@ -46,6 +52,21 @@ pub enum ResultsError {
         /// The cell's text.
         value: String,
     },
+    /// A cell of the `policy` column that names no policy.
+    #[error("{path}, row {row}, column `policy`: `{value}` is not a policy (the policies: {})", policy_names())]
+    UnknownPolicy {
+        /// The file.
+        path: PathBuf,
+        /// The data row (0 is the first row after the header).
+        row: usize,
+        /// The cell's text.
+        value: String,
+    },
+}
+
+/// The names of all policies, comma-separated, for error messages.
+fn policy_names() -> String {
+    PolicyKind::ALL.map(PolicyKind::name).join(", ")
 }
 
 /// The rows of one results file, as strings, with the header's column names.
@@ -281,6 +302,55 @@ impl ResultsTable {
             row,
             value: value.into(),
         })
+    }
+
+    /// The policy named in the `policy` column of data row `row`.
+    ///
+    /// # Errors
+    ///
+    /// The table has no `policy` column ([`ResultsError::MissingColumn`]), or
+    /// the cell names no policy ([`ResultsError::UnknownPolicy`]).
+    ///
+    /// # Panics
+    ///
+    /// If `row >= self.len()`, like slice indexing.
+    ///
+    /// ```
+    /// use rec_lambda::experiment::PolicyKind;
+    /// use rec_lambda_report::results::{ResultsError, ResultsTable};
+    ///
+    /// let table = ResultsTable::parse("s.csv", "policy,mean\nvdbe-softmax,0.5\ngreedy,0.7\n")?;
+    /// assert_eq!(table.policy(0)?, PolicyKind::VdbeSoftmax);
+    /// let error = table.policy(1).unwrap_err();
+    /// assert!(matches!(error, ResultsError::UnknownPolicy { row: 1, .. }));
+    /// assert!(error.to_string().contains("`greedy` is not a policy"));
+    /// # Ok::<(), ResultsError>(())
+    /// ```
+    pub fn policy(&self, row: usize) -> Result<PolicyKind, ResultsError> {
+        let value = self.text(row, POLICY)?;
+        PolicyKind::from_name(value).ok_or_else(|| ResultsError::UnknownPolicy {
+            path: self.path.clone(),
+            row,
+            value: value.into(),
+        })
+    }
+
+    /// The distinct policies of the `policy` column, in order of first
+    /// appearance.
+    ///
+    /// # Errors
+    ///
+    /// As [`policy`](Self::policy), for the first row that fails.
+    pub fn policies(&self) -> Result<Vec<PolicyKind>, ResultsError> {
+        self.column_index(POLICY)?;
+        let mut policies = Vec::new();
+        for row in 0..self.len() {
+            let policy = self.policy(row)?;
+            if !policies.contains(&policy) {
+                policies.push(policy);
+            }
+        }
+        Ok(policies)
     }
 
     /// The distinct values of `column`, in order of first appearance.
