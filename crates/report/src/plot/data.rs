@@ -1,0 +1,191 @@
+//! A line figure's data: the table's rows filtered, grouped into panels and
+//! lines, with their bands.
+
+use rec_lambda_sweep::schema::{self, BIN, RUNS};
+
+use super::figure::{Band, LineFigure, Runs};
+use super::{PlotError, padded};
+use crate::results::ResultsTable;
+
+impl LineFigure {
+    /// Reads, filters and groups the rows into lines.
+    pub(super) fn prepare(&self, table: &ResultsTable) -> Result<Prepared, PlotError> {
+        let mut rows = table.clone();
+        for (column, value) in &self.filters {
+            rows = rows.filter(column, value)?;
+        }
+        // Check every named column before looking for rows, so that a wrong
+        // name is reported as such even when the filters leave nothing.
+        let band = self.band.resolve(&rows, &self.y);
+        for column in [Some(&self.x), Some(&self.y), self.series.as_ref(), self.panels.as_ref()].into_iter().flatten() {
+            rows.column_index(column)?;
+        }
+        match &band {
+            Band::Columns { low, high } => {
+                rows.column_index(low)?;
+                rows.column_index(high)?;
+            }
+            Band::Sem { sem, runs } => {
+                rows.column_index(sem)?;
+                if let Runs::Column(runs) = runs {
+                    rows.column_index(runs)?;
+                }
+            }
+            Band::Auto | Band::None => {}
+        }
+        if rows.is_empty() {
+            return Err(PlotError::NoRows { path: table.path().into(), filters: self.filters.clone() });
+        }
+        let panel_values = match &self.panels {
+            Some(column) => rows.distinct(column)?.into_iter().map(Some).collect(),
+            None => vec![None],
+        };
+        let series_values = match &self.series {
+            Some(column) => rows.distinct(column)?.into_iter().map(Some).collect(),
+            None => vec![None],
+        };
+        let mut panels = Vec::new();
+        for panel in &panel_values {
+            let in_panel = match (&self.panels, panel) {
+                (Some(column), Some(value)) => rows.filter(column, value)?,
+                _ => rows.clone(),
+            };
+            let mut lines = Vec::new();
+            for series in &series_values {
+                let in_line = match (&self.series, series) {
+                    (Some(column), Some(value)) => in_panel.filter(column, value)?,
+                    _ => in_panel.clone(),
+                };
+                lines.push(self.line(&in_line, &band)?);
+            }
+            let title = match (&self.panels, panel) {
+                (Some(column), Some(value)) => label(column, value),
+                _ => String::new(),
+            };
+            panels.push(Panel { title, lines });
+        }
+        let legend = match &self.series {
+            Some(column) => series_values.iter().flatten().map(|value| label(column, value)).collect(),
+            None => Vec::new(),
+        };
+        Ok(Prepared { panels, legend, legend_title: self.series.clone() })
+    }
+
+    /// The points of one line, sorted by x.
+    pub(super) fn line(&self, rows: &ResultsTable, band: &Band) -> Result<Vec<Point>, PlotError> {
+        let mut points = Vec::with_capacity(rows.len());
+        for row in 0..rows.len() {
+            let (x, y) = (rows.number(row, &self.x)?, rows.number(row, &self.y)?);
+            let (low, high) = match band {
+                Band::Columns { low, high } => (rows.number(row, low)?, rows.number(row, high)?),
+                Band::Sem { sem, runs } => {
+                    let n = match runs {
+                        Runs::Column(column) => t_975_of(rows.number(row, column)?),
+                        Runs::Count(n) => schema::t_975(*n),
+                        Runs::Large => 1.96,
+                    };
+                    let half = n * rows.number(row, sem)?;
+                    (y - half, y + half)
+                }
+                Band::Auto | Band::None => (f64::NAN, f64::NAN),
+            };
+            points.push(Point { row, x, y, low, high });
+        }
+        points.sort_by(|a, b| a.x.total_cmp(&b.x));
+        if let Some(pair) = points.windows(2).find(|w| w[0].x == w[1].x) {
+            let shared: Vec<usize> = points.iter().filter(|p| p.x == pair[0].x).map(|p| p.row).collect();
+            return Err(PlotError::Ambiguous {
+                path: rows.path().into(),
+                x: self.x.clone(),
+                value: rows.text(pair[0].row, &self.x)?.into(),
+                count: shared.len(),
+                varying: varying_settings(rows, &shared),
+            });
+        }
+        Ok(points)
+    }
+}
+
+/// [`schema::t_975`] for a run count read from a table: NaN (no band) unless
+/// it is a whole number.
+fn t_975_of(runs: f64) -> f64 {
+    if runs >= 0.0 && runs.fract() == 0.0 { schema::t_975(runs as u64) } else { f64::NAN }
+}
+
+/// `α = 0.1` for `alpha`, `0.1`; the value alone for text values.
+pub(super) fn label(column: &str, value: &str) -> String {
+    if value.trim().parse::<f64>().is_err() {
+        return value.into();
+    }
+    let symbol = match column {
+        "alpha" => "α",
+        "lambda" => "λ",
+        "gamma" => "γ",
+        "epsilon" => "ε",
+        "tau" => "τ",
+        "mu" => "μ",
+        other => other,
+    };
+    format!("{symbol} = {value}")
+}
+
+/// The settings columns (those before `runs` in a summary, before `bin` in
+/// curves, all others elsewhere) whose values differ among `rows`.
+pub(super) fn varying_settings(table: &ResultsTable, rows: &[usize]) -> Vec<String> {
+    let columns = table.columns();
+    let end = columns.iter().position(|c| c == RUNS || c == BIN).unwrap_or(columns.len());
+    (0..end)
+        .filter(|&c| rows.iter().any(|&r| table.row(r)[c] != table.row(rows[0])[c]))
+        .map(|c| columns[c].clone())
+        .collect()
+}
+
+/// One point of a line; `row` is its row in the line's table.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Point {
+    pub(super) row: usize,
+    pub(super) x: f64,
+    pub(super) y: f64,
+    pub(super) low: f64,
+    pub(super) high: f64,
+}
+
+/// Runs of consecutive points whose band edges are finite.
+pub(super) fn band_segments(line: &[Point]) -> impl Iterator<Item = &[Point]> {
+    line.split(|p| !(p.low.is_finite() && p.high.is_finite())).filter(|s| !s.is_empty())
+}
+
+#[derive(Debug)]
+pub(super) struct Panel {
+    pub(super) title: String,
+    pub(super) lines: Vec<Vec<Point>>,
+}
+
+#[derive(Debug)]
+pub(super) struct Prepared {
+    pub(super) panels: Vec<Panel>,
+    pub(super) legend: Vec<String>,
+    pub(super) legend_title: Option<String>,
+}
+
+impl Prepared {
+    /// Shared axis ranges over all panels, lines and bands, padded.
+    pub(super) fn ranges(&self) -> (std::ops::Range<f64>, std::ops::Range<f64>) {
+        let points = || self.panels.iter().flat_map(|p| &p.lines).flatten();
+        let xs = points().filter(|p| p.y.is_finite()).map(|p| p.x);
+        let ys = points().flat_map(|p| [p.y, p.low, p.high]);
+        (padded(xs, 0.02), padded(ys, 0.06))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels_use_symbols_for_numeric_settings() {
+        assert_eq!(label("alpha", "0.1"), "α = 0.1");
+        assert_eq!(label("policy", "softmax"), "softmax");
+        assert_eq!(label("seed", "3"), "seed = 3");
+    }
+}

@@ -1,0 +1,303 @@
+//! What a line figure shows: [`LineFigure`], its [`Band`] and the [`Runs`]
+//! behind a band.
+
+use std::path::{Path, PathBuf};
+
+use rec_lambda_sweep::schema::{CI95_HIGH, CI95_LOW, MEAN, RUNS, sem_column};
+
+use super::lines::Lines;
+use super::{FIGURE_HEIGHT, PANEL_WIDTH, PlotError, write_both};
+use crate::results::ResultsTable;
+
+/// How many runs a standard error comes from, for the t quantile of a
+/// [`Band::Sem`].
+///
+/// ```
+/// use rec_lambda_report::plot::{Band, Runs};
+///
+/// // curves.csv has no `runs` column: take the count from the experiment.
+/// let band = Band::sem_of("mean", Runs::Count(20));
+/// assert_eq!(band, Band::Sem { sem: "sem".into(), runs: Runs::Count(20) });
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Runs {
+    /// Read from this column of each row (`runs` in `summary.csv`).
+    Column(String),
+    /// The same count for every row.
+    Count(u64),
+    /// Many runs: use the normal quantile 1.96.
+    Large,
+}
+
+/// How the shaded band around a line is found.
+///
+/// ```
+/// use rec_lambda_report::plot::{Band, Runs};
+///
+/// assert_eq!(Band::ci95(), Band::Columns { low: "ci95_low".into(), high: "ci95_high".into() });
+/// assert_eq!(
+///     Band::sem_of("right_goal_rate", Runs::Column("runs".into())),
+///     Band::Sem { sem: "right_goal_rate_sem".into(), runs: Runs::Column("runs".into()) },
+/// );
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub enum Band {
+    /// Chosen from the table: for `mean` with `ci95_low` and `ci95_high`
+    /// columns (`summary.csv`), those; otherwise, if the table has the
+    /// metric's standard-error column (`sem` for `mean`, `<metric>_sem`
+    /// otherwise), y ± t·sem with n from the `runs` column if there is one
+    /// and the normal 1.96 if not (`curves.csv`: pass [`Band::sem_of`] with
+    /// [`Runs::Count`] for small run counts); otherwise no band.
+    #[default]
+    Auto,
+    /// No band.
+    None,
+    /// From the lower edge in column `low` to the upper edge in column `high`.
+    Columns {
+        /// Column of the lower edge.
+        low: String,
+        /// Column of the upper edge.
+        high: String,
+    },
+    /// y ± t_{0.975, n−1} · sem, a two-sided 95% interval, with the standard
+    /// error in column `sem` and n from `runs` (no band where n < 2).
+    Sem {
+        /// Column of the standard error.
+        sem: String,
+        /// Where n comes from.
+        runs: Runs,
+    },
+}
+
+impl Band {
+    /// The 95% interval columns of `summary.csv`: `ci95_low` to `ci95_high`.
+    ///
+    /// ```
+    /// use rec_lambda_report::plot::Band;
+    /// assert!(matches!(Band::ci95(), Band::Columns { .. }));
+    /// ```
+    pub fn ci95() -> Self {
+        Self::Columns { low: CI95_LOW.into(), high: CI95_HIGH.into() }
+    }
+
+    /// A 95% interval from `metric`'s standard-error column: `sem` for `mean`,
+    /// `<metric>_sem` for the others ([`sem_column`]).
+    ///
+    /// ```
+    /// use rec_lambda_report::plot::{Band, Runs};
+    /// assert_eq!(Band::sem_of("mean", Runs::Large), Band::Sem { sem: "sem".into(), runs: Runs::Large });
+    /// ```
+    pub fn sem_of(metric: &str, runs: Runs) -> Self {
+        Self::Sem { sem: sem_column(metric), runs }
+    }
+
+    /// The band this resolves to for plotting `y` from `table`.
+    pub(super) fn resolve(&self, table: &ResultsTable, y: &str) -> Band {
+        if *self != Band::Auto {
+            return self.clone();
+        }
+        if y == MEAN && table.has_column(CI95_LOW) && table.has_column(CI95_HIGH) {
+            return Band::ci95();
+        }
+        let sem = sem_column(y);
+        if !table.has_column(&sem) {
+            return Band::None;
+        }
+        let runs = if table.has_column(RUNS) { Runs::Column(RUNS.into()) } else { Runs::Large };
+        Band::Sem { sem, runs }
+    }
+}
+
+/// A line figure: one line per value of the `series` column with a shaded
+/// band, in one panel per value of the `panels` column, side by side, sharing
+/// the y axis range, with one legend below the panels.
+///
+/// The fields can be set directly or with the builder methods.
+///
+/// ```
+/// use rec_lambda_report::plot::{Band, LineFigure};
+///
+/// let figure = LineFigure::new("lambda", "mean")
+///     .series("policy")
+///     .panels("alpha")
+///     .filter("control", "rec-local")
+///     .band(Band::ci95())
+///     .title("Crawling robot, REC-local")
+///     .x_label("λ")
+///     .y_label("average reward per step");
+/// assert_eq!(figure.filters, [("control".to_string(), "rec-local".to_string())]);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineFigure {
+    /// Numeric column on the x axis (e.g. `lambda` or `end`).
+    pub x: String,
+    /// Numeric column on the y axis (e.g. `mean` or `right_goal_rate`).
+    pub y: String,
+    /// How the band around each line is found.
+    pub band: Band,
+    /// One line per distinct value of this column (one line if `None`).
+    pub series: Option<String>,
+    /// One panel per distinct value of this column (one panel if `None`).
+    pub panels: Option<String>,
+    /// Only rows where each (column, value) matches (see [`ResultsTable::filter`]).
+    pub filters: Vec<(String, String)>,
+    /// Figure title, above the panels.
+    pub title: String,
+    /// x axis label, with units.
+    pub x_label: String,
+    /// y axis label, with units.
+    pub y_label: String,
+}
+
+impl LineFigure {
+    /// A figure of `y` against `x`: one line, one panel, [`Band::Auto`], no
+    /// filters, no title, the axes labelled with the column names.
+    ///
+    /// ```
+    /// use rec_lambda_report::plot::{Band, LineFigure};
+    ///
+    /// let figure = LineFigure::new("end", "mean");
+    /// assert_eq!((figure.x_label.as_str(), figure.band), ("end", Band::Auto));
+    /// ```
+    pub fn new(x: &str, y: &str) -> Self {
+        Self {
+            x: x.into(),
+            y: y.into(),
+            band: Band::Auto,
+            series: None,
+            panels: None,
+            filters: Vec::new(),
+            title: String::new(),
+            x_label: x.into(),
+            y_label: y.into(),
+        }
+    }
+
+    /// One line per value of `column`.
+    ///
+    /// ```
+    /// let figure = rec_lambda_report::plot::LineFigure::new("lambda", "mean").series("policy");
+    /// assert_eq!(figure.series.as_deref(), Some("policy"));
+    /// ```
+    pub fn series(mut self, column: &str) -> Self {
+        self.series = Some(column.into());
+        self
+    }
+
+    /// One panel per value of `column`.
+    ///
+    /// ```
+    /// let figure = rec_lambda_report::plot::LineFigure::new("lambda", "mean").panels("alpha");
+    /// assert_eq!(figure.panels.as_deref(), Some("alpha"));
+    /// ```
+    pub fn panels(mut self, column: &str) -> Self {
+        self.panels = Some(column.into());
+        self
+    }
+
+    /// Adds a filter: only rows whose `column` is `value`.
+    ///
+    /// ```
+    /// let figure = rec_lambda_report::plot::LineFigure::new("end", "mean").filter("lambda", "1");
+    /// assert_eq!(figure.filters.len(), 1);
+    /// ```
+    pub fn filter(mut self, column: &str, value: &str) -> Self {
+        self.filters.push((column.into(), value.into()));
+        self
+    }
+
+    /// Sets how the band is found.
+    ///
+    /// ```
+    /// use rec_lambda_report::plot::{Band, LineFigure};
+    /// assert_eq!(LineFigure::new("end", "mean").band(Band::None).band, Band::None);
+    /// ```
+    pub fn band(mut self, band: Band) -> Self {
+        self.band = band;
+        self
+    }
+
+    /// Sets the figure title.
+    ///
+    /// ```
+    /// let figure = rec_lambda_report::plot::LineFigure::new("end", "mean").title("Learning curves");
+    /// assert_eq!(figure.title, "Learning curves");
+    /// ```
+    pub fn title(mut self, title: &str) -> Self {
+        self.title = title.into();
+        self
+    }
+
+    /// Sets the x axis label (give the units).
+    ///
+    /// ```
+    /// let figure = rec_lambda_report::plot::LineFigure::new("end", "mean").x_label("step");
+    /// assert_eq!(figure.x_label, "step");
+    /// ```
+    pub fn x_label(mut self, label: &str) -> Self {
+        self.x_label = label.into();
+        self
+    }
+
+    /// Sets the y axis label (give the units).
+    ///
+    /// ```
+    /// let figure = rec_lambda_report::plot::LineFigure::new("end", "mean").y_label("reward per step");
+    /// assert_eq!(figure.y_label, "reward per step");
+    /// ```
+    pub fn y_label(mut self, label: &str) -> Self {
+        self.y_label = label.into();
+        self
+    }
+
+    /// The PNG size in pixels for `panels` panels: `panels × PANEL_WIDTH` by
+    /// `FIGURE_HEIGHT` (one panel counted for zero).
+    ///
+    /// ```
+    /// use rec_lambda_report::plot::LineFigure;
+    /// assert_eq!(LineFigure::new("end", "mean").size(2)?, (1600, 600));
+    /// # Ok::<(), std::num::TryFromIntError>(())
+    /// ```
+    pub fn size(&self, panels: usize) -> Result<(u32, u32), std::num::TryFromIntError> {
+        Ok((u32::try_from(panels.max(1))?.saturating_mul(PANEL_WIDTH), FIGURE_HEIGHT))
+    }
+
+    /// Draws the figure from `table` into `<out_stem>.png` and
+    /// `<out_stem>.svg` (creating the directory if needed) and returns those
+    /// two paths, PNG first.
+    ///
+    /// Lines are sorted by x; points whose y is not finite are left out, and
+    /// so is the band where its edges are not finite.
+    ///
+    /// # Errors
+    ///
+    /// A column (x, y, series, panels, a filter's or the band's) missing from
+    /// the table or a non-numeric x or y cell ([`PlotError::Results`], naming
+    /// the file and column); no rows left after the filters; two rows of one
+    /// line with the same x ([`PlotError::Ambiguous`], naming the columns that
+    /// tell them apart); a file that cannot be written.
+    ///
+    /// ```
+    /// use rec_lambda_report::plot::{LineFigure, PlotError};
+    /// use rec_lambda_report::results::ResultsTable;
+    ///
+    /// let summary = ResultsTable::parse(
+    ///     "summary.csv",
+    ///     "policy,lambda,runs,mean,sem,ci95_low,ci95_high\n\
+    ///      mbe,0,5,0.1,0.01,0.08,0.12\nmbe,0.5,5,0.2,0.01,0.18,0.22\nmbe,1,5,0.3,0.02,0.26,0.34\n",
+    /// )?;
+    /// let stem = std::env::temp_dir().join("rec-lambda-draw-doc");
+    /// let files = LineFigure::new("lambda", "mean").series("policy").draw(&summary, &stem)?;
+    /// assert!(std::fs::read_to_string(&files[1])?.contains("mbe"));
+    ///
+    /// let error = LineFigure::new("lambda", "right_goal_rate").draw(&summary, &stem).unwrap_err();
+    /// assert!(matches!(error, PlotError::Results(_)));
+    /// assert!(error.to_string().contains("right_goal_rate") && error.to_string().contains("summary.csv"));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn draw(&self, table: &ResultsTable, out_stem: &Path) -> Result<Vec<PathBuf>, PlotError> {
+        let data = self.prepare(table)?;
+        let size = (u32::try_from(data.panels.len()).unwrap_or(u32::MAX).saturating_mul(PANEL_WIDTH), FIGURE_HEIGHT);
+        write_both(out_stem, size, &Lines(self, &data))
+    }
+}
