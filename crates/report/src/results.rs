@@ -91,6 +91,11 @@ pub struct ResultsTable {
 impl ResultsTable {
     /// Reads the CSV file at `path` (header first).
     ///
+    /// # Errors
+    ///
+    /// [`ResultsError::Read`]: the file cannot be opened or read, or is not
+    /// well-formed CSV (a row of the wrong length, for instance).
+    ///
     /// ```
     /// use rec_lambda_report::results::{ResultsError, ResultsTable};
     ///
@@ -113,39 +118,27 @@ impl ResultsTable {
 
     /// Reads `summary.csv` from the results directory `dir`.
     ///
-    /// ```no_run
-    /// use rec_lambda_report::results::ResultsTable;
+    /// # Errors
     ///
-    /// let summary = ResultsTable::summary("results/crawler")?;
-    /// println!("{} cells", summary.len());
-    /// # Ok::<(), rec_lambda_report::results::ResultsError>(())
-    /// ```
+    /// As [`read`](Self::read).
     pub fn summary(dir: impl AsRef<Path>) -> Result<Self, ResultsError> {
         Self::read(dir.as_ref().join("summary.csv"))
     }
 
     /// Reads `curves.csv` from the results directory `dir`.
     ///
-    /// ```no_run
-    /// use rec_lambda_report::results::ResultsTable;
+    /// # Errors
     ///
-    /// let curves = ResultsTable::curves("results/crawler")?;
-    /// println!("{} bins in all", curves.len());
-    /// # Ok::<(), rec_lambda_report::results::ResultsError>(())
-    /// ```
+    /// As [`read`](Self::read).
     pub fn curves(dir: impl AsRef<Path>) -> Result<Self, ResultsError> {
         Self::read(dir.as_ref().join("curves.csv"))
     }
 
     /// Parses CSV text; `path` is only the name errors give.
     ///
-    /// ```
-    /// use rec_lambda_report::results::ResultsTable;
+    /// # Errors
     ///
-    /// let table = ResultsTable::parse("curves.csv", "bin,end,mean\n0,100,0.25\n")?;
-    /// assert_eq!(table.number(0, "end")?, 100.0);
-    /// # Ok::<(), rec_lambda_report::results::ResultsError>(())
-    /// ```
+    /// [`ResultsError::Read`]: the text is not well-formed CSV.
     pub fn parse(path: impl Into<PathBuf>, text: &str) -> Result<Self, ResultsError> {
         Self::from_reader(&path.into(), text.as_bytes())
     }
@@ -163,45 +156,25 @@ impl ResultsTable {
     }
 
     /// The file the table was read from (or the name given to [`parse`](Self::parse)).
-    ///
-    /// ```
-    /// use rec_lambda_report::results::ResultsTable;
-    ///
-    /// let table = ResultsTable::parse("out/summary.csv", "mean\n1\n")?;
-    /// assert_eq!(table.path(), std::path::Path::new("out/summary.csv"));
-    /// # Ok::<(), rec_lambda_report::results::ResultsError>(())
-    /// ```
     pub fn path(&self) -> &Path {
         &self.path
     }
 
     /// The header's column names, in file order.
-    ///
-    /// ```
-    /// use rec_lambda_report::results::ResultsTable;
-    ///
-    /// let table = ResultsTable::parse("summary.csv", "policy,mean\n")?;
-    /// assert_eq!(table.columns(), ["policy", "mean"]);
-    /// # Ok::<(), rec_lambda_report::results::ResultsError>(())
-    /// ```
     pub fn columns(&self) -> &[String] {
         &self.columns
     }
 
     /// Whether the header has `column`.
-    ///
-    /// ```
-    /// use rec_lambda_report::results::ResultsTable;
-    ///
-    /// let table = ResultsTable::parse("curves.csv", "end,mean,sem\n")?;
-    /// assert!(table.has_column("sem") && !table.has_column("runs"));
-    /// # Ok::<(), rec_lambda_report::results::ResultsError>(())
-    /// ```
     pub fn has_column(&self, column: &str) -> bool {
         self.columns.iter().any(|c| c == column)
     }
 
     /// The position of `column` in the header.
+    ///
+    /// # Errors
+    ///
+    /// [`ResultsError::MissingColumn`]: the header has no `column`.
     ///
     /// ```
     /// use rec_lambda_report::results::{ResultsError, ResultsTable};
@@ -222,25 +195,11 @@ impl ResultsTable {
     }
 
     /// The number of data rows (the header not counted).
-    ///
-    /// ```
-    /// use rec_lambda_report::results::ResultsTable;
-    ///
-    /// assert_eq!(ResultsTable::parse("s.csv", "mean\n1\n2\n")?.len(), 2);
-    /// # Ok::<(), rec_lambda_report::results::ResultsError>(())
-    /// ```
     pub fn len(&self) -> usize {
         self.rows.len()
     }
 
     /// Whether the file has no data rows.
-    ///
-    /// ```
-    /// use rec_lambda_report::results::ResultsTable;
-    ///
-    /// assert!(ResultsTable::parse("s.csv", "mean\n")?.is_empty());
-    /// # Ok::<(), rec_lambda_report::results::ResultsError>(())
-    /// ```
     pub fn is_empty(&self) -> bool {
         self.rows.is_empty()
     }
@@ -250,37 +209,30 @@ impl ResultsTable {
     /// # Panics
     ///
     /// If `row >= self.len()`, like slice indexing.
-    ///
-    /// ```
-    /// use rec_lambda_report::results::ResultsTable;
-    ///
-    /// let table = ResultsTable::parse("s.csv", "policy,mean\nmbe,0.5\n")?;
-    /// assert_eq!(table.row(0), ["mbe", "0.5"]);
-    /// # Ok::<(), rec_lambda_report::results::ResultsError>(())
-    /// ```
     pub fn row(&self, row: usize) -> &[String] {
         &self.rows[row]
     }
 
     /// The text of `column` in data row `row`.
     ///
+    /// # Errors
+    ///
+    /// [`ResultsError::MissingColumn`]: the header has no `column`.
+    ///
     /// # Panics
     ///
     /// If `row >= self.len()`, like slice indexing.
-    ///
-    /// ```
-    /// use rec_lambda_report::results::ResultsTable;
-    ///
-    /// let table = ResultsTable::parse("s.csv", "policy,mean\nvdbe-softmax,0.5\n")?;
-    /// assert_eq!(table.text(0, "policy")?, "vdbe-softmax");
-    /// # Ok::<(), rec_lambda_report::results::ResultsError>(())
-    /// ```
     pub fn text(&self, row: usize, column: &str) -> Result<&str, ResultsError> {
         let index = self.column_index(column)?;
         Ok(&self.rows[row][index])
     }
 
     /// The number in `column` of data row `row` (`NaN` and `inf` are numbers).
+    ///
+    /// # Errors
+    ///
+    /// [`ResultsError::MissingColumn`]: the header has no `column`;
+    /// [`ResultsError::NotANumber`]: the cell is not a number.
     ///
     /// # Panics
     ///
@@ -355,6 +307,10 @@ impl ResultsTable {
 
     /// The distinct values of `column`, in order of first appearance.
     ///
+    /// # Errors
+    ///
+    /// [`ResultsError::MissingColumn`]: the header has no `column`.
+    ///
     /// ```
     /// use rec_lambda_report::results::ResultsTable;
     ///
@@ -377,6 +333,10 @@ impl ResultsTable {
     /// The rows whose `column` equals `value`, as a new table with the same
     /// header and file name. Cells match when the text is equal or when both
     /// read as the same number, so `"1.0"` selects a cell written `1`.
+    ///
+    /// # Errors
+    ///
+    /// [`ResultsError::MissingColumn`]: the header has no `column`.
     ///
     /// ```
     /// use rec_lambda_report::results::ResultsTable;

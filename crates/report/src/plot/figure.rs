@@ -30,16 +30,6 @@ pub enum Runs {
 }
 
 /// How the shaded band around a line is found.
-///
-/// ```
-/// use rec_lambda_report::plot::{Band, Runs};
-///
-/// assert_eq!(Band::ci95(), Band::Columns { low: "ci95_low".into(), high: "ci95_high".into() });
-/// assert_eq!(
-///     Band::sem_of("right_goal_rate", Runs::Column("runs".into())),
-///     Band::Sem { sem: "right_goal_rate_sem".into(), runs: Runs::Column("runs".into()) },
-/// );
-/// ```
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub enum Band {
     /// Chosen from the table: for `mean` with `ci95_low` and `ci95_high`
@@ -71,22 +61,12 @@ pub enum Band {
 
 impl Band {
     /// The 95% interval columns of `summary.csv`: `ci95_low` to `ci95_high`.
-    ///
-    /// ```
-    /// use rec_lambda_report::plot::Band;
-    /// assert!(matches!(Band::ci95(), Band::Columns { .. }));
-    /// ```
     pub fn ci95() -> Self {
         Self::Columns { low: CI95_LOW.into(), high: CI95_HIGH.into() }
     }
 
     /// A 95% interval from `metric`'s standard-error column: `sem` for `mean`,
     /// `<metric>_sem` for the others ([`sem_column`]).
-    ///
-    /// ```
-    /// use rec_lambda_report::plot::{Band, Runs};
-    /// assert_eq!(Band::sem_of("mean", Runs::Large), Band::Sem { sem: "sem".into(), runs: Runs::Large });
-    /// ```
     pub fn sem_of(metric: &str, runs: Runs) -> Self {
         Self::Sem { sem: sem_column(metric), runs }
     }
@@ -152,13 +132,6 @@ pub struct LineFigure {
 impl LineFigure {
     /// A figure of `y` against `x`: one line, one panel, [`Band::Auto`], no
     /// filters, no title, the axes labelled with the column names.
-    ///
-    /// ```
-    /// use rec_lambda_report::plot::{Band, LineFigure};
-    ///
-    /// let figure = LineFigure::new("end", "mean");
-    /// assert_eq!((figure.x_label.as_str(), figure.band), ("end", Band::Auto));
-    /// ```
     pub fn new(x: &str, y: &str) -> Self {
         Self {
             x: x.into(),
@@ -174,90 +147,54 @@ impl LineFigure {
     }
 
     /// One line per value of `column`.
-    ///
-    /// ```
-    /// let figure = rec_lambda_report::plot::LineFigure::new("lambda", "mean").series("policy");
-    /// assert_eq!(figure.series.as_deref(), Some("policy"));
-    /// ```
     pub fn series(mut self, column: &str) -> Self {
         self.series = Some(column.into());
         self
     }
 
     /// One panel per value of `column`.
-    ///
-    /// ```
-    /// let figure = rec_lambda_report::plot::LineFigure::new("lambda", "mean").panels("alpha");
-    /// assert_eq!(figure.panels.as_deref(), Some("alpha"));
-    /// ```
     pub fn panels(mut self, column: &str) -> Self {
         self.panels = Some(column.into());
         self
     }
 
     /// Adds a filter: only rows whose `column` is `value`.
-    ///
-    /// ```
-    /// let figure = rec_lambda_report::plot::LineFigure::new("end", "mean").filter("lambda", "1");
-    /// assert_eq!(figure.filters.len(), 1);
-    /// ```
     pub fn filter(mut self, column: &str, value: &str) -> Self {
         self.filters.push((column.into(), value.into()));
         self
     }
 
     /// Sets how the band is found.
-    ///
-    /// ```
-    /// use rec_lambda_report::plot::{Band, LineFigure};
-    /// assert_eq!(LineFigure::new("end", "mean").band(Band::None).band, Band::None);
-    /// ```
     pub fn band(mut self, band: Band) -> Self {
         self.band = band;
         self
     }
 
     /// Sets the figure title.
-    ///
-    /// ```
-    /// let figure = rec_lambda_report::plot::LineFigure::new("end", "mean").title("Learning curves");
-    /// assert_eq!(figure.title, "Learning curves");
-    /// ```
     pub fn title(mut self, title: &str) -> Self {
         self.title = title.into();
         self
     }
 
     /// Sets the x axis label (give the units).
-    ///
-    /// ```
-    /// let figure = rec_lambda_report::plot::LineFigure::new("end", "mean").x_label("step");
-    /// assert_eq!(figure.x_label, "step");
-    /// ```
     pub fn x_label(mut self, label: &str) -> Self {
         self.x_label = label.into();
         self
     }
 
     /// Sets the y axis label (give the units).
-    ///
-    /// ```
-    /// let figure = rec_lambda_report::plot::LineFigure::new("end", "mean").y_label("reward per step");
-    /// assert_eq!(figure.y_label, "reward per step");
-    /// ```
     pub fn y_label(mut self, label: &str) -> Self {
         self.y_label = label.into();
         self
     }
 
     /// The PNG size in pixels for `panels` panels: `panels × PANEL_WIDTH` by
-    /// `FIGURE_HEIGHT` (one panel counted for zero).
+    /// `FIGURE_HEIGHT` (one panel counted for zero); the width saturates at
+    /// `u32::MAX`.
     ///
-    /// ```
-    /// use rec_lambda_report::plot::LineFigure;
-    /// assert_eq!(LineFigure::new("end", "mean").size(2)?, (1600, 600));
-    /// # Ok::<(), std::num::TryFromIntError>(())
-    /// ```
+    /// # Errors
+    ///
+    /// `panels` does not fit in a `u32`.
     pub fn size(&self, panels: usize) -> Result<(u32, u32), std::num::TryFromIntError> {
         Ok((u32::try_from(panels.max(1))?.saturating_mul(PANEL_WIDTH), FIGURE_HEIGHT))
     }

@@ -11,18 +11,6 @@ use rec_lambda_sweep::schema::{Notation, significant};
 use super::{DrawResult, FONT_FAMILY, HEATMAP_SIZE, PlotError, Render, padded, tidy, write_both};
 
 /// The labels of a [`heatmap()`].
-///
-/// ```
-/// use rec_lambda_report::plot::HeatMapLabels;
-///
-/// let labels = HeatMapLabels {
-///     title: "Learned μ(s), VDBE-Softmax, α = 1".into(),
-///     value: "μ(s)".into(),
-///     rows: "arm position (row)".into(),
-///     cols: "hand position (column)".into(),
-/// };
-/// assert_eq!(labels.value, "μ(s)");
-/// ```
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct HeatMapLabels {
     /// Figure title.

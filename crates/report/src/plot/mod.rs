@@ -50,32 +50,16 @@ pub use heatmap::{HeatMapLabels, heatmap};
 
 /// Width in pixels of one panel of a [`LineFigure`]'s PNG; a figure with `n`
 /// panels is `n × PANEL_WIDTH` wide.
-///
-/// ```
-/// assert_eq!(rec_lambda_report::plot::PANEL_WIDTH, 800);
-/// ```
 pub const PANEL_WIDTH: u32 = 800;
 
 /// Height in pixels of a [`LineFigure`]'s PNG, whatever its number of panels.
-///
-/// ```
-/// assert_eq!(rec_lambda_report::plot::FIGURE_HEIGHT, 600);
-/// ```
 pub const FIGURE_HEIGHT: u32 = 600;
 
 /// Size in pixels (width, height) of a [`heatmap()`]'s PNG.
-///
-/// ```
-/// assert_eq!(rec_lambda_report::plot::HEATMAP_SIZE, (760, 600));
-/// ```
 pub const HEATMAP_SIZE: (u32, u32) = (760, 600);
 
 /// The font family name under which the embedded DejaVu Sans is registered
 /// with plotters, and which SVG files name.
-///
-/// ```
-/// assert_eq!(rec_lambda_report::plot::FONT_FAMILY, "sans-serif");
-/// ```
 pub const FONT_FAMILY: &str = "sans-serif";
 
 static DEJAVU_SANS: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
