@@ -7,7 +7,8 @@
 //! regression tests.
 
 use proptest::prelude::*;
-use rec_lambda_sweep::config::{ConfigError, Experiment, KEYS, Key, Kind, Override};
+use rec_lambda::settings::{Setting as Key, SettingType as Kind};
+use rec_lambda_sweep::config::{ConfigError, Experiment, KEYS, Override};
 use toml::Value;
 
 const SHIPPED: [&str; 3] = [
@@ -78,7 +79,7 @@ fn integer() -> impl Strategy<Value = i64> {
 fn word() -> impl Strategy<Value = String> {
     let mut names: Vec<String> = KEYS
         .iter()
-        .flat_map(|k| match k.kind {
+        .flat_map(|k| match k.ty {
             Kind::Choice(choices) => choices.iter().map(|c| c.to_string()).collect(),
             _ => vec![],
         })
@@ -146,23 +147,23 @@ fn value() -> impl Strategy<Value = Value> {
 /// sweepable key sometimes a list of such (rarely empty) or a range. These
 /// get past the type checks to the range checks.
 fn plausible(key: &Key) -> BoxedStrategy<Value> {
-    let one: BoxedStrategy<Value> = match key.kind {
+    let one: BoxedStrategy<Value> = match key.ty {
         Kind::Text => word().prop_map(Value::String).boxed(),
         Kind::Choice(choices) => prop::sample::select(choices).prop_map(|c| Value::String(c.into())).boxed(),
-        Kind::Float => prop_oneof![
+        Kind::Number => prop_oneof![
             12 => (0.0..=1.0f64).prop_map(Value::Float),
             2 => float().prop_map(Value::Float),
             1 => integer().prop_map(Value::Integer),
         ]
         .boxed(),
-        Kind::Count => {
+        Kind::Count | Kind::Seed => {
             prop_oneof![8 => (1..6i64).prop_map(Value::Integer), 1 => integer().prop_map(Value::Integer)].boxed()
         }
         Kind::Bool => any::<bool>().prop_map(Value::Boolean).boxed(),
         Kind::Counts(n) => prop::collection::vec(prop_oneof![3 => 1..30i64, 1 => integer()], n..=n)
             .prop_map(|v| Value::Array(v.into_iter().map(Value::Integer).collect()))
             .boxed(),
-        Kind::Floats => prop::collection::vec(prop_oneof![6 => -1.0..=1.0f64, 1 => float()], 1..4)
+        Kind::Numbers => prop::collection::vec(prop_oneof![6 => -1.0..=1.0f64, 1 => float()], 1..4)
             .prop_map(|v| Value::Array(v.into_iter().map(Value::Float).collect()))
             .boxed(),
     };
@@ -170,7 +171,7 @@ fn plausible(key: &Key) -> BoxedStrategy<Value> {
         return prop_oneof![40 => one.clone(), 1 => prop::collection::vec(one, 0..3).prop_map(Value::Array)].boxed();
     }
     let list = prop_oneof![40 => prop::collection::vec(one.clone(), 1..4), 1 => Just(vec![])].prop_map(Value::Array);
-    let range = if key.kind == Kind::Float { 1 } else { 0 };
+    let range = if key.ty == Kind::Number { 1 } else { 0 };
     prop_oneof![8 => one, 2 => list, range => range_table()].boxed()
 }
 
@@ -178,7 +179,7 @@ fn plausible(key: &Key) -> BoxedStrategy<Value> {
 fn setting() -> impl Strategy<Value = (String, Value)> {
     let known = (0..KEYS.len()).prop_flat_map(|i| {
         let key = KEYS[i];
-        let value = prop_oneof![3 => plausible(&key), 1 => value()];
+        let value = prop_oneof![3 => plausible(key), 1 => value()];
         (Just(key.path.to_string()), value)
     });
     let other = (prop_oneof![Just("agent.lamda".to_string()), "[a-z]{1,6}(\\.[a-z_]{1,8}){0,2}"], value());
@@ -219,7 +220,7 @@ fn document() -> impl Strategy<Value = String> {
             .map(|p| plausible(key(p)).prop_map(move |v| (p.to_string(), v)).boxed())
             .collect();
     let optional = prop::collection::vec(
-        (0..KEYS.len()).prop_flat_map(|i| plausible(&KEYS[i]).prop_map(move |v| (KEYS[i].path.to_string(), v))),
+        (0..KEYS.len()).prop_flat_map(|i| plausible(KEYS[i]).prop_map(move |v| (KEYS[i].path.to_string(), v))),
         0..3,
     );
     (

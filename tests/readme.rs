@@ -3,7 +3,7 @@
 #[test]
 fn the_readme_documents_every_setting() {
     let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    for key in rec_lambda_sweep::config::KEYS {
+    for key in rec_lambda_sweep::config::KEYS.iter() {
         assert!(
             readme.contains(&format!("| `{}` |", key.path)),
             "README lacks `{}`: paste `rec-lambda keys`",

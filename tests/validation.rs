@@ -244,8 +244,8 @@ fn a_value_of_the_wrong_type_is_refused() {
         &["agent.gamma=\"high\""],
         &["`agent.gamma` must be a number", "found a string (\"high\")"],
     );
-    assert_refused(CRAWLER, &["run.runs=2.5"], &["`run.runs` must be a non-negative integer", "found a float (2.5)"]);
-    assert_refused(CRAWLER, &["run.steps=-5"], &["`run.steps` = -5 ", "an integer ≥ 0"]);
+    assert_refused(CRAWLER, &["run.runs=2.5"], &["`run.runs` must be an integer ≥ 1", "found a float (2.5)"]);
+    assert_refused(CRAWLER, &["run.steps=-5"], &["`run.steps` = -5 ", "use an integer ≥ 1"]);
     assert_refused(CRAWLER, &["run.runs=[1, 2]"], &["`run.runs` cannot be swept"]);
 }
 
@@ -256,7 +256,11 @@ fn a_missing_required_setting_is_named() {
         &[],
         &["missing setting `agent.gamma`: required (Discount γ ∈ (0, 1])"],
     );
-    assert_refused(&CRAWLER.replace("steps = 100", ""), &[], &["missing setting `run.steps`: required for crawler"]);
+    assert_refused(
+        &CRAWLER.replace("steps = 100", ""),
+        &[],
+        &["missing setting `run.steps`: required for continuing tasks (Steps per run of a continuing task (crawler))"],
+    );
     assert_refused(
         CRAWLER,
         &["exploration.control=fixed"],
@@ -320,10 +324,10 @@ fn rec_theta_bounds_outside_the_policys_range_are_refused() {
 
 #[test]
 fn zero_runs_are_refused() {
-    assert_refused(CRAWLER, &["run.runs=0"], &["`run.runs` = 0 ", "runs ≥ 1"]);
-    assert_refused(CRAWLER, &["run.steps=0"], &["`run.steps` = 0 ", "steps ≥ 1"]);
-    assert_refused(TWO_GOALS, &["run.episodes=0"], &["`run.episodes` = 0 ", "episodes ≥ 1"]);
-    assert_refused(TWO_GOALS, &["run.max_episode_steps=0"], &["`run.max_episode_steps` = 0 ", "max_episode_steps ≥ 1"]);
+    assert_refused(CRAWLER, &["run.runs=0"], &["`run.runs` = 0 ", "use an integer ≥ 1"]);
+    assert_refused(CRAWLER, &["run.steps=0"], &["`run.steps` = 0 ", "use an integer ≥ 1"]);
+    assert_refused(TWO_GOALS, &["run.episodes=0"], &["`run.episodes` = 0 ", "use an integer ≥ 1"]);
+    assert_refused(TWO_GOALS, &["run.max_episode_steps=0"], &["`run.max_episode_steps` = 0 ", "use an integer ≥ 1"]);
 }
 
 #[test]
@@ -422,7 +426,7 @@ fn a_learning_curve_of_too_many_points_is_refused() {
         &["run.steps=1000000000000"],
         &["`run.curve_bin` = 100 ", "curve_bin ≥ 1000000", "1000000000000 steps", "at most 1000000 curve points"],
     );
-    assert_refused(CRAWLER, &["run.curve_bin=0"], &["`run.curve_bin` = 0 ", "curve_bin ≥ 1"]);
+    assert_refused(CRAWLER, &["run.curve_bin=0"], &["`run.curve_bin` = 0 ", "use an integer ≥ 1"]);
 }
 
 // ---------------------------------------------------------------------------
@@ -473,7 +477,7 @@ fn the_binary_refuses_bad_settings_and_writes_nothing() {
         &["environment.right_goal_reward=1e300"],
         &["environment.right_goal_reward", "1e100"],
     );
-    assert_binary_refuses(CRAWLER, &["run.runs=0"], &["run.runs", "runs ≥ 1"]);
+    assert_binary_refuses(CRAWLER, &["run.runs=0"], &["run.runs", "an integer ≥ 1"]);
 }
 
 #[test]

@@ -5,23 +5,36 @@
 //! and the chunks are merged in chunk order. The grouping never depends on the
 //! thread count, so neither do the bits of any result.
 
+mod controls;
+mod dispatch;
+mod environments;
+mod policies;
 mod record;
 mod spec;
 
-pub use record::{CellStats, ContinuingRecorder, EpisodicRecorder, MetricNames, STATE_METRICS, bin_count};
+pub use controls::{ControlDecl, ControlKind, ControlSpec, EXPLORATION_CONTROL, EXPLORATION_VALUE, REC_SETTINGS};
+pub use dispatch::{EnvironmentChoice, LearnerSpec, LearnerVisitor, Registry, RegistryError, with_learner};
+pub use environments::{
+    BINS, CustomEntry, CustomEnvironment, CustomSpec, ENVIRONMENT_KIND, EnvironmentDecl, EnvironmentKind,
+    EnvironmentSpec, EnvironmentVisitor, MAX_STATE_ACTION_PAIRS, REWARD_NOISE_SD, TWO_GOAL_SETTINGS,
+};
+pub use policies::{BOLTZMANN_TEMPERATURE, EXPLORATION_POLICY, PolicyDecl, PolicyKind, PolicySpec};
+pub use record::{
+    CellStats, ContinuingRecorder, EpisodicMetric, EpisodicRecorder, MetricNames, StateMetric, bin_count,
+};
 pub use spec::{
-    CellSpec, ControlSpec, EnvironmentSpec, Horizon, MAX_CURVE_POINTS, MAX_REWARD_SCALE, MAX_STATE_ACTION_PAIRS,
-    PolicyKind, PolicySpec,
+    AGENT_ALPHA, AGENT_GAMMA, AGENT_LAMBDA, CURVE_BIN, CellSpec, HORIZON_SETTINGS, Horizon, MAX_CURVE_POINTS,
+    MAX_EPISODE_STEPS, MAX_REWARD_SCALE, Q_INIT, RUN_EPISODES, RUN_STEPS, TRACE_THRESHOLD, ZERO_OTHER_TRACES,
+    cell_settings,
 };
 
 use std::ops::Range;
 
 use rayon::prelude::*;
 
-use crate::agent::QLambda;
-use crate::control::{ExplorationControl, Fixed, RecGlobal, RecLocal};
-use crate::env::{ContinuousEnvironment, CrawlingRobot, Environment, MountainCar, Tabular, TwoGoalMountainCar};
-use crate::policy::{EpsilonGreedy, MaxBoltzmann, Policy, Softmax, VdbeSoftmax};
+use crate::control::ExplorationControl;
+use crate::env::Environment;
+use crate::policy::Policy;
 use crate::run::{Learner, run_rng};
 use crate::stats::{RunningStats, T_975_MAX};
 
@@ -91,8 +104,9 @@ fn run_ranges(
     on_run_done: &(dyn Fn(u64) + Sync),
 ) -> Result<Vec<CellStats>, NumericalError> {
     let key = cell.key();
-    let names = metric_names(cell);
-    ranges.par_iter().map(|runs| Job { cell, seed, key, runs: runs.clone(), on_run_done }.run(&names)).collect()
+    let names = &metric_names(cell);
+    let goals = cell.environment.decl().goal_names.len();
+    ranges.par_iter().map(|runs| Job { cell, seed, key, runs: runs.clone(), names, goals, on_run_done }.run()).collect()
 }
 
 /// Merges chunk statistics in the order given (always the chunk order, so
@@ -155,9 +169,9 @@ fn describe_runs(runs: &Range<u64>) -> String {
 /// use rec_lambda::policy::EpsilonGreedy;
 /// use rec_lambda::run::Learner;
 ///
-/// let learner = Learner::new(QLambda::new(2, 2, QLambdaParams::new(0.5, 0.9, 0.8)?), EpsilonGreedy::new(2), Fixed::new(0.1));
+/// let learner = Learner::new(QLambda::new(2, 2, QLambdaParams::new(0.5, 0.9, 0.8)?)?, EpsilonGreedy::new(2), Fixed::new(0.1))?;
 /// assert_eq!(check_learner(&learner, 3), Ok(()));
-/// # Ok::<(), rec_lambda::ParameterError>(())
+/// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn check_learner<P: Policy, C: ExplorationControl>(
     learner: &Learner<P, C>,
@@ -188,15 +202,7 @@ fn stats_finite(stats: &CellStats) -> bool {
 pub fn metric_names(cell: &CellSpec) -> MetricNames {
     match cell.horizon {
         Horizon::Steps { .. } => MetricNames::continuing(),
-        Horizon::Episodes { .. } => MetricNames::episodic(environment_goal_names(&cell.environment)),
-    }
-}
-
-fn environment_goal_names(spec: &EnvironmentSpec) -> &'static [&'static str] {
-    match spec {
-        EnvironmentSpec::Crawler { .. } => CrawlingRobot::new(0.0).goal_names(),
-        EnvironmentSpec::MountainCar { .. } => MountainCar::new().goal_names(),
-        EnvironmentSpec::TwoGoalMountainCar { .. } => &TwoGoalMountainCar::GOAL_NAMES,
+        Horizon::Episodes { .. } => MetricNames::episodic(cell.environment.decl().goal_names),
     }
 }
 
@@ -207,81 +213,61 @@ fn bins(cell: &CellSpec) -> usize {
     }
 }
 
-/// A chunk of runs of one cell. Its methods pick the concrete environment,
-/// policy and control types, one `match` each, so that [`Job::simulate`] is
-/// compiled once per combination and its loop has no dynamic dispatch.
-struct Job<'a> {
+/// A chunk of runs of one cell: built into a concrete environment and
+/// learner by [`EnvironmentSpec::with_env`] and [`with_learner`], so that
+/// [`Job::simulate`] is compiled once per combination and its loop has no
+/// dynamic dispatch.
+pub(crate) struct Job<'a> {
     cell: &'a CellSpec,
     seed: u64,
     key: u64,
     runs: Range<u64>,
+    names: &'a MetricNames,
+    /// The task's number of goals, from its declaration (as `names`).
+    goals: usize,
     on_run_done: &'a (dyn Fn(u64) + Sync),
 }
 
 impl Job<'_> {
-    fn run(&self, names: &MetricNames) -> Result<CellStats, NumericalError> {
-        match self.cell.environment {
-            EnvironmentSpec::Crawler { reward_noise_sd } => self.with_env(CrawlingRobot::new(reward_noise_sd), names),
-            EnvironmentSpec::MountainCar { bins } => {
-                self.with_env(Tabular::grid(MountainCar::new(), &bins).expect("bins are validated"), names)
-            }
-            EnvironmentSpec::TwoGoalMountainCar { bins, ref settings } => {
-                let car = TwoGoalMountainCar::new(settings.clone()).expect("settings are validated");
-                self.with_env(Tabular::grid(car, &bins).expect("bins are validated"), names)
-            }
+    fn run(&self) -> Result<CellStats, NumericalError> {
+        match &self.cell.environment {
+            EnvironmentSpec::Custom(custom) => (custom.entry.run)(self, &custom.values),
+            builtin => builtin.with_env(OnEnvironment(self)),
         }
     }
 
-    fn with_env<E: Environment + Clone>(&self, env: E, names: &MetricNames) -> Result<CellStats, NumericalError> {
-        let (states, actions) = (env.num_states(), env.num_actions());
-        let temperature = self.cell.policy.boltzmann_temperature;
-        match self.cell.policy.kind {
-            PolicyKind::Egreedy => self.with_policy(env, || EpsilonGreedy::new(actions), names),
-            PolicyKind::Softmax => self.with_policy(env, || Softmax::new(actions), names),
-            PolicyKind::Mbe => self.with_policy(env, || MaxBoltzmann::new(actions, temperature), names),
-            PolicyKind::VdbeSoftmax => self.with_policy(env, || VdbeSoftmax::new(states, actions, temperature), names),
-        }
+    /// Runs the chunk on `env` (a custom task's runner calls this too).
+    pub(crate) fn on_env<E: Environment + Clone + Send + Sync>(&self, env: E) -> Result<CellStats, NumericalError> {
+        let learner = self.cell.learner();
+        with_learner(&learner, env.num_states(), env.num_actions(), Simulate { job: self, env })
+            .expect("a validated cell builds a learner for its own task")
     }
 
-    fn with_policy<E: Environment + Clone, P: Policy>(
+    fn simulate<E: Environment + Clone, P: Policy + Clone, C: ExplorationControl + Clone>(
         &self,
         env: E,
-        policy: impl Fn() -> P,
-        names: &MetricNames,
-    ) -> Result<CellStats, NumericalError> {
-        let states = env.num_states();
-        let scale = self.cell.policy.kind.scale();
-        match self.cell.control {
-            ControlSpec::Fixed { value } => self.simulate(env, policy, || Fixed::new(value), names),
-            ControlSpec::RecLocal(rec) => self.simulate(env, policy, || RecLocal::new(states, scale, rec), names),
-            ControlSpec::RecGlobal(rec) => self.simulate(env, policy, || RecGlobal::new(scale, rec), names),
-        }
-    }
-
-    fn simulate<E: Environment + Clone, P: Policy, C: ExplorationControl>(
-        &self,
-        env: E,
-        policy: impl Fn() -> P,
-        control: impl Fn() -> C,
-        names: &MetricNames,
+        learner: Learner<P, C>,
     ) -> Result<CellStats, NumericalError> {
         let cell = self.cell;
-        let mut stats = CellStats::new(names, bins(cell), env.num_states());
+        let mut stats = CellStats::new(self.names, bins(cell), env.num_states());
         for run in self.runs.clone() {
             let mut rng = run_rng(self.seed, self.key, run);
             let mut env = env.clone();
-            let agent = QLambda::new(env.num_states(), env.num_actions(), cell.agent);
-            let mut learner = Learner::new(agent, policy(), control());
+            let mut learner = learner.clone();
             match cell.horizon {
                 Horizon::Steps { steps } => {
                     let mut recorder = ContinuingRecorder::new(steps, cell.curve_bin);
-                    learner.run_continuing(&mut env, steps, &mut rng, |t, r| recorder.reward(t, r, &mut stats));
+                    learner
+                        .run_continuing(&mut env, steps, &mut rng, |t, r| recorder.reward(t, r, &mut stats))
+                        .expect("the learner is built for this task");
                     recorder.finish(&mut stats);
                 }
                 Horizon::Episodes { episodes, max_steps } => {
-                    let mut recorder = EpisodicRecorder::new(episodes, cell.curve_bin, env.goal_names().len());
+                    let mut recorder = EpisodicRecorder::new(episodes, cell.curve_bin, self.goals);
                     for i in 0..episodes {
-                        let episode = learner.run_episode(&mut env, max_steps, &mut rng);
+                        let episode = learner
+                            .run_episode(&mut env, max_steps, &mut rng)
+                            .expect("the learner is built for this task");
                         recorder.episode(i, &episode, &mut stats);
                     }
                     recorder.finish(&mut stats);
@@ -298,14 +284,38 @@ impl Job<'_> {
     }
 }
 
-/// Adds the end-of-run per-state values of `learner` (see [`STATE_METRICS`]).
+struct OnEnvironment<'a>(&'a Job<'a>);
+
+impl EnvironmentVisitor for OnEnvironment<'_> {
+    type Output = Result<CellStats, NumericalError>;
+    fn visit<E: Environment + Clone + Send + Sync>(self, env: E) -> Self::Output {
+        self.0.on_env(env)
+    }
+}
+
+struct Simulate<'a, E> {
+    job: &'a Job<'a>,
+    env: E,
+}
+
+impl<E: Environment + Clone> LearnerVisitor for Simulate<'_, E> {
+    type Output = Result<CellStats, NumericalError>;
+    fn visit<P: Policy + Clone + Send + Sync, C: ExplorationControl + Clone + Send + Sync>(
+        self,
+        learner: Learner<P, C>,
+    ) -> Self::Output {
+        self.job.simulate(self.env, learner)
+    }
+}
+
+/// Adds the end-of-run per-state values of `learner` (see [`StateMetric`]).
 fn record_states<P: Policy, C: ExplorationControl>(learner: &Learner<P, C>, stats: &mut CellStats) {
     for (state, metrics) in stats.states.iter_mut().enumerate() {
         if let Some(mu) = learner.control.learned_mean(state) {
-            metrics[0].push(mu);
+            StateMetric::Mu.of(metrics).push(mu);
         }
         if let Some(epsilon) = learner.policy.exploration_rate(state) {
-            metrics[1].push(epsilon);
+            StateMetric::Epsilon.of(metrics).push(epsilon);
         }
     }
 }

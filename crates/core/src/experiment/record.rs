@@ -4,6 +4,76 @@
 use crate::run::{Episode, EpisodeEnd};
 use crate::stats::RunningStats;
 
+/// A per-state value recorded at the end of each run. A cell records those
+/// its control and policy have.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StateMetric {
+    /// REC-local's learned mean μ(s), in θ space.
+    Mu,
+    /// VDBE-Softmax's exploration rate ε(s).
+    Epsilon,
+}
+
+impl StateMetric {
+    /// All, in column order.
+    pub const ALL: [StateMetric; 2] = [Self::Mu, Self::Epsilon];
+
+    /// The column name.
+    pub fn name(self) -> &'static str {
+        match self {
+            StateMetric::Mu => "mu",
+            StateMetric::Epsilon => "epsilon",
+        }
+    }
+
+    /// Its statistics among a state's (in [`ALL`](Self::ALL)'s order).
+    pub fn of(self, state: &mut [RunningStats]) -> &mut RunningStats {
+        &mut state[self as usize]
+    }
+}
+
+/// A per-run metric of an episodic task, averaged over the run's episodes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EpisodicMetric {
+    /// `mean`: the return per episode.
+    Return,
+    /// `<goal>_rate`: the share of episodes ending at goal `i` (in the order
+    /// of the task's goal names).
+    Goal(usize),
+    /// `timeout_rate`: the share cut by the step limit.
+    Timeout,
+    /// `mean_episode_length` (summary only): steps per episode.
+    Length,
+}
+
+impl EpisodicMetric {
+    /// The metric's column name for a task with goals `goal_names`.
+    pub fn name(self, goal_names: &[&str]) -> String {
+        match self {
+            EpisodicMetric::Return => "mean".into(),
+            EpisodicMetric::Goal(i) => format!("{}_rate", goal_names[i]),
+            EpisodicMetric::Timeout => "timeout_rate".into(),
+            EpisodicMetric::Length => "mean_episode_length".into(),
+        }
+    }
+
+    /// Its position among the metrics of a task with `goals` goals.
+    pub fn index(self, goals: usize) -> usize {
+        match self {
+            EpisodicMetric::Return => 0,
+            EpisodicMetric::Goal(i) => 1 + i,
+            EpisodicMetric::Timeout => 1 + goals,
+            EpisodicMetric::Length => 2 + goals,
+        }
+    }
+
+    /// The metrics of a task with `goals` goals, in column order: the
+    /// curves have all but [`Length`](Self::Length).
+    pub fn all(goals: usize) -> impl Iterator<Item = EpisodicMetric> {
+        std::iter::once(Self::Return).chain((0..goals).map(Self::Goal)).chain([Self::Timeout, Self::Length])
+    }
+}
+
 /// Names of the metrics of one cell, in column order.
 #[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct MetricNames {
@@ -11,14 +81,9 @@ pub struct MetricNames {
     pub summary: Vec<String>,
     /// Curve metrics: one value per run and bin. The first is `mean`.
     pub curve: Vec<String>,
-    /// Per-state metrics at the end of a run: [`STATE_METRICS`].
+    /// Per-state metrics at the end of a run: [`StateMetric`]'s names.
     pub state: Vec<String>,
 }
-
-/// What is recorded per state at the end of each run: REC-local's learned
-/// mean μ(s) (θ space) and VDBE-Softmax's ε(s). A cell records those its
-/// control and policy have.
-pub const STATE_METRICS: [&str; 2] = ["mu", "epsilon"];
 
 impl MetricNames {
     /// A continuing task: `mean` is the average reward per step.
@@ -26,21 +91,16 @@ impl MetricNames {
         Self { summary: vec!["mean".into()], curve: vec!["mean".into()], state: state_metrics() }
     }
 
-    /// An episodic task with the given goals: `mean` is the mean return per
-    /// episode, then each goal's rate, the timeout rate, and (summary only)
-    /// the mean episode length.
+    /// An episodic task with the given goals: [`EpisodicMetric`]s.
     pub fn episodic(goal_names: &[&str]) -> Self {
-        let mut curve = vec!["mean".to_string()];
-        curve.extend(goal_names.iter().map(|g| format!("{g}_rate")));
-        curve.push("timeout_rate".into());
-        let mut summary = curve.clone();
-        summary.push("mean_episode_length".into());
+        let summary: Vec<String> = EpisodicMetric::all(goal_names.len()).map(|m| m.name(goal_names)).collect();
+        let curve = summary[..summary.len() - 1].to_vec();
         Self { summary, curve, state: state_metrics() }
     }
 }
 
 fn state_metrics() -> Vec<String> {
-    STATE_METRICS.map(String::from).to_vec()
+    StateMetric::ALL.map(|m| m.name().to_string()).to_vec()
 }
 
 /// Summary and curve statistics over a set of runs.
@@ -139,29 +199,30 @@ pub struct EpisodicRecorder {
     episodes: u64,
     bin: u64,
     goals: usize,
-    /// Sums over the run, in summary-metric order.
+    /// Sums over the run, in [`EpisodicMetric`] order.
     run_sums: Vec<f64>,
-    /// Sums over the current bin, in curve-metric order.
+    /// Sums over the current bin, in [`EpisodicMetric`] order (no length).
     bin_sums: Vec<f64>,
 }
 
 impl EpisodicRecorder {
     /// For a run of `episodes` episodes, bins of `bin` episodes, `goals` goals.
     pub fn new(episodes: u64, bin: u64, goals: usize) -> Self {
-        Self { episodes, bin, goals, run_sums: vec![0.0; goals + 3], bin_sums: vec![0.0; goals + 2] }
+        let length = EpisodicMetric::Length.index(goals);
+        Self { episodes, bin, goals, run_sums: vec![0.0; length + 1], bin_sums: vec![0.0; length] }
     }
 
     /// Episode `i` ended; closes a bin into `stats` when it is full.
     pub fn episode(&mut self, i: u64, episode: &Episode, stats: &mut CellStats) {
         let outcome = match episode.end {
-            EpisodeEnd::Goal(g) => 1 + g,
-            EpisodeEnd::StepLimit => 1 + self.goals,
+            EpisodeEnd::Goal(g) => EpisodicMetric::Goal(g),
+            EpisodeEnd::StepLimit => EpisodicMetric::Timeout,
         };
         for sums in [&mut self.run_sums, &mut self.bin_sums] {
-            sums[0] += episode.episode_return;
-            sums[outcome] += 1.0;
+            sums[EpisodicMetric::Return.index(self.goals)] += episode.episode_return;
+            sums[outcome.index(self.goals)] += 1.0;
         }
-        self.run_sums[self.goals + 2] += episode.length as f64;
+        self.run_sums[EpisodicMetric::Length.index(self.goals)] += episode.length as f64;
         stats.agent_steps += episode.length;
         let end = i + 1;
         if end.is_multiple_of(self.bin) || end == self.episodes {

@@ -2,11 +2,109 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::controls::{ControlKind, ControlSpec, EXPLORATION_CONTROL};
+use super::environments::{ENVIRONMENT_KIND, EnvironmentSpec};
+use super::policies::{EXPLORATION_POLICY, PolicyKind, PolicySpec};
 use crate::agent::QLambdaParams;
-use crate::control::RecParams;
-use crate::env::{ContinuousEnvironment, MountainCar, TwoGoalMountainCar, TwoGoalSettings, TwoGoalSettingsError};
 use crate::error::{ParameterError, Range};
-use crate::policy::{MaxBoltzmann, ParameterScale};
+use crate::policy::ParameterScale;
+use crate::settings::{Lookup, Setting, SettingError, SettingType};
+
+const fn agent_setting(path: &'static str, ty: SettingType, default: &'static str, doc: &'static str) -> Setting {
+    Setting { path, ty, sweepable: true, default, doc, read_by: "" }
+}
+
+/// `agent.alpha`: the step size, and the value of the α slot when fixed.
+pub const AGENT_ALPHA: Setting = agent_setting("agent.alpha", SettingType::Number, "required", "Step size α ∈ (0, 1].");
+/// `agent.gamma`.
+pub const AGENT_GAMMA: Setting = agent_setting("agent.gamma", SettingType::Number, "required", "Discount γ ∈ (0, 1].");
+/// `agent.lambda`: the trace decay, and the value of the λ slot when fixed.
+pub const AGENT_LAMBDA: Setting =
+    agent_setting("agent.lambda", SettingType::Number, "required", "Trace decay λ ∈ [0, 1].");
+/// `agent.trace_threshold`.
+pub const TRACE_THRESHOLD: Setting = agent_setting(
+    "agent.trace_threshold",
+    SettingType::Number,
+    "0.001 (ours)",
+    "Θ > 0: traces below it leave the list.",
+);
+/// `agent.zero_other_traces`.
+pub const ZERO_OTHER_TRACES: Setting = agent_setting(
+    "agent.zero_other_traces",
+    SettingType::Bool,
+    "false (paper)",
+    "Zero the traces of a visited state's other actions (Singh & Sutton).",
+);
+
+/// `agent.q_init`.
+pub const Q_INIT: Setting = agent_setting(
+    "agent.q_init",
+    SettingType::Number,
+    "0 (ours)",
+    "Initial value of every Q(s,a); values above what the task can return make a greedy agent explore (optimism).",
+);
+
+/// `run.steps` (continuing tasks).
+pub const RUN_STEPS: Setting = Setting {
+    path: "run.steps",
+    ty: SettingType::Count,
+    sweepable: false,
+    default: "required for continuing tasks",
+    doc: "Steps per run of a continuing task (crawler).",
+    read_by: "only continuing tasks (the crawler) run for steps; episodic tasks use run.episodes",
+};
+/// `run.episodes` (episodic tasks).
+pub const RUN_EPISODES: Setting = Setting {
+    path: "run.episodes",
+    ty: SettingType::Count,
+    sweepable: false,
+    default: "required for episodic tasks",
+    doc: "Episodes per run of an episodic task (the mountain cars).",
+    read_by: "only episodic tasks (the mountain cars) have episodes",
+};
+/// `run.max_episode_steps` (episodic tasks).
+pub const MAX_EPISODE_STEPS: Setting = Setting {
+    path: "run.max_episode_steps",
+    ty: SettingType::Count,
+    sweepable: false,
+    default: "200 (mountain-car, Gymnasium) / 1000 (two-goal, ours)",
+    doc: "Step limit of an episode: a truncation, which still bootstraps.",
+    read_by: "only episodic tasks (the mountain cars) have episodes",
+};
+/// `run.curve_bin`.
+pub const CURVE_BIN: Setting = Setting {
+    path: "run.curve_bin",
+    ty: SettingType::Count,
+    sweepable: false,
+    default: "100 steps / 1 episode",
+    doc: "Learning-curve bin width.",
+    read_by: "",
+};
+
+/// Every setting a cell reads, in sweep order (earlier settings vary slower
+/// in a sweep): the task's, the exploration's, the agent's, REC's, the
+/// run's length. Each concept's own file declares its settings; this is the
+/// order they are listed in.
+pub fn cell_settings() -> Vec<&'static Setting> {
+    use super::environments::{BINS, REWARD_NOISE_SD, TWO_GOAL_SETTINGS};
+    use super::policies::BOLTZMANN_TEMPERATURE;
+    let mut all: Vec<&'static Setting> = vec![&ENVIRONMENT_KIND, &REWARD_NOISE_SD, &BINS];
+    all.extend(TWO_GOAL_SETTINGS.iter());
+    all.extend([
+        &EXPLORATION_POLICY,
+        &EXPLORATION_CONTROL,
+        &super::controls::EXPLORATION_VALUE,
+        &BOLTZMANN_TEMPERATURE,
+    ]);
+    all.extend([&AGENT_ALPHA, &AGENT_GAMMA, &AGENT_LAMBDA, &TRACE_THRESHOLD, &ZERO_OTHER_TRACES, &Q_INIT]);
+    all.extend(super::controls::REC_SETTINGS.iter());
+    all.extend(PolicyKind::ALL.iter().flat_map(|k| k.decl().rec_settings));
+    all
+}
+
+/// The run-length settings of a cell, after the experiment's own `run.runs`
+/// and `run.seed` in the reference.
+pub const HORIZON_SETTINGS: [&Setting; 4] = [&RUN_STEPS, &RUN_EPISODES, &MAX_EPISODE_STEPS, &CURVE_BIN];
 
 /// The largest reward scale a validated cell may have: `|step_reward|`,
 /// `|left_goal_reward|`, `|right_goal_reward|` and `reward_noise_sd` are at
@@ -20,13 +118,9 @@ pub const MAX_REWARD_SCALE: f64 = 1e100;
 /// `curve_bin`): every point is kept for every run being computed.
 pub const MAX_CURVE_POINTS: u64 = 1_000_000;
 
-/// The most state-action pairs a tabular task may have: the trace list
-/// indexes them with 32 bits.
-pub const MAX_STATE_ACTION_PAIRS: u64 = u32::MAX as u64 - 1;
-
 /// Checks that a reward setting is at most [`MAX_REWARD_SCALE`] in magnitude
 /// (and not negative, if `signed` is false).
-fn check_reward_scale(name: &'static str, value: f64, signed: bool) -> Result<(), ParameterError> {
+pub(super) fn check_reward_scale(name: &'static str, value: f64, signed: bool) -> Result<(), ParameterError> {
     let low = if signed { "-1e100" } else { "0" };
     if value.abs() <= MAX_REWARD_SCALE && (signed || value >= 0.0) {
         return Ok(());
@@ -36,226 +130,6 @@ fn check_reward_scale(name: &'static str, value: f64, signed: bool) -> Result<()
         value,
         allowed: format!("{low} ≤ {name} ≤ 1e100 (larger rewards can overflow returns and their variances)"),
     })
-}
-
-/// Which task, with its settings.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case")]
-pub enum EnvironmentSpec {
-    /// The crawling robot (MODEL.md §4).
-    Crawler {
-        /// Standard deviation of the Gaussian reward noise (the paper: 1).
-        reward_noise_sd: f64,
-    },
-    /// Gymnasium's MountainCar-v0 on a position × velocity grid.
-    MountainCar {
-        /// Grid bins of position and velocity (default 20 × 20, ours).
-        bins: [usize; 2],
-    },
-    /// The two-goal mountain car (MODEL.md §4, our reconstruction) on a grid.
-    TwoGoalMountainCar {
-        /// Grid bins of position and velocity (default 20 × 20, ours).
-        bins: [usize; 2],
-        /// The task's numbers.
-        settings: TwoGoalSettings,
-    },
-}
-
-impl EnvironmentSpec {
-    /// The `kind` name used in configuration files and outputs.
-    pub fn kind(&self) -> &'static str {
-        match self {
-            EnvironmentSpec::Crawler { .. } => "crawler",
-            EnvironmentSpec::MountainCar { .. } => "mountain-car",
-            EnvironmentSpec::TwoGoalMountainCar { .. } => "two-goal-mountain-car",
-        }
-    }
-
-    /// The episode step limit of the task when the experiment sets none:
-    /// 200 for the classic car (Gymnasium), 1000 for two goals (ours);
-    /// `None` for the continuing robot.
-    pub fn default_max_episode_steps(&self) -> Option<u64> {
-        match self {
-            EnvironmentSpec::Crawler { .. } => None,
-            EnvironmentSpec::MountainCar { .. } => Some(MountainCar::DEFAULT_MAX_STEPS),
-            EnvironmentSpec::TwoGoalMountainCar { .. } => Some(TwoGoalMountainCar::DEFAULT_MAX_STEPS),
-        }
-    }
-
-    /// Checks the settings: the task's own ([`TwoGoalSettings::validate`]),
-    /// rewards of at most [`MAX_REWARD_SCALE`], and a grid of at most
-    /// [`MAX_STATE_ACTION_PAIRS`] state-action pairs.
-    pub fn validated(self) -> Result<Self, ParameterError> {
-        match &self {
-            EnvironmentSpec::Crawler { reward_noise_sd } => {
-                check_reward_scale("reward_noise_sd", *reward_noise_sd, false)?;
-            }
-            EnvironmentSpec::MountainCar { bins } => check_bins(bins, MountainCar::new().num_actions())?,
-            EnvironmentSpec::TwoGoalMountainCar { bins, settings } => {
-                settings.validate().map_err(|e| match e {
-                    TwoGoalSettingsError::Parameter(p) => p,
-                    TwoGoalSettingsError::NoActions => ParameterError {
-                        name: "accelerations",
-                        value: 0.0,
-                        allowed: "at least one acceleration".into(),
-                    },
-                })?;
-                check_reward_scale("step_reward", settings.step_reward, true)?;
-                check_reward_scale("left_goal_reward", settings.left_goal_reward, true)?;
-                check_reward_scale("right_goal_reward", settings.right_goal_reward, true)?;
-                check_bins(bins, settings.accelerations.len())?;
-            }
-        }
-        Ok(self)
-    }
-}
-
-/// At least one bin per dimension, and a table the trace list can index.
-fn check_bins(bins: &[usize; 2], actions: usize) -> Result<(), ParameterError> {
-    for &b in bins {
-        if b == 0 {
-            return Err(ParameterError { name: "bins", value: 0.0, allowed: "at least 1 bin per dimension".into() });
-        }
-    }
-    let pairs = (bins[0] as u64).checked_mul(bins[1] as u64).and_then(|states| states.checked_mul(actions as u64));
-    if pairs.is_none_or(|p| p > MAX_STATE_ACTION_PAIRS) {
-        return Err(ParameterError {
-            name: "bins",
-            value: bins[0] as f64 * bins[1] as f64,
-            allowed: format!(
-                "fewer bins: {} × {} states × {actions} actions exceed the {MAX_STATE_ACTION_PAIRS} state-action pairs \
-                 a table may have",
-                bins[0], bins[1]
-            ),
-        });
-    }
-    Ok(())
-}
-
-/// The four policies of Section 3.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum PolicyKind {
-    /// ε-Greedy (Eq. 4), parameter ε.
-    Egreedy,
-    /// Softmax (Eq. 5), parameter τ.
-    Softmax,
-    /// Max-Boltzmann, parameter ε.
-    Mbe,
-    /// VDBE-Softmax (Eq. 6-7), parameter φ.
-    VdbeSoftmax,
-}
-
-impl PolicyKind {
-    /// All four, in the paper's order.
-    pub const ALL: [PolicyKind; 4] = [Self::Egreedy, Self::Softmax, Self::Mbe, Self::VdbeSoftmax];
-
-    /// The name used in configuration files and outputs.
-    pub fn name(self) -> &'static str {
-        match self {
-            PolicyKind::Egreedy => "egreedy",
-            PolicyKind::Softmax => "softmax",
-            PolicyKind::Mbe => "mbe",
-            PolicyKind::VdbeSoftmax => "vdbe-softmax",
-        }
-    }
-
-    /// How REC's θ maps to the policy's parameter.
-    pub fn scale(self) -> ParameterScale {
-        match self {
-            PolicyKind::Egreedy | PolicyKind::Mbe => ParameterScale::Linear,
-            PolicyKind::Softmax | PolicyKind::VdbeSoftmax => ParameterScale::Log,
-        }
-    }
-
-    /// The policy named `name` in configuration files and outputs, if any.
-    ///
-    /// ```
-    /// use rec_lambda::experiment::PolicyKind;
-    /// assert_eq!(PolicyKind::from_name("vdbe-softmax"), Some(PolicyKind::VdbeSoftmax));
-    /// assert_eq!(PolicyKind::from_name("greedy"), None);
-    /// ```
-    pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == name)
-    }
-
-    /// The symbol of the explored parameter: ε, τ or φ.
-    pub fn parameter_symbol(self) -> &'static str {
-        match self {
-            PolicyKind::Egreedy | PolicyKind::Mbe => "ε",
-            PolicyKind::Softmax => "τ",
-            PolicyKind::VdbeSoftmax => "φ",
-        }
-    }
-
-    /// Which values a fixed parameter may take: ε ∈ [0,1], τ and φ > 0.
-    pub(crate) fn value_range(self) -> Range {
-        match self.scale() {
-            ParameterScale::Linear => Range::Closed(0.0, 1.0),
-            ParameterScale::Log => Range::Positive,
-        }
-    }
-
-    /// Which θ REC may draw, so that its value is one `value_range` allows:
-    /// ε = θ ∈ [0, 1]; τ, φ = e^θ with |θ| ≤ 700, so e^θ is a positive,
-    /// finite number (e^±700 ≈ 1e±304).
-    pub(crate) fn theta_range(self) -> Range {
-        match self.scale() {
-            ParameterScale::Linear => Range::Closed(0.0, 1.0),
-            ParameterScale::Log => Range::Closed(-700.0, 700.0),
-        }
-    }
-
-    /// `e`, with what the parameter is for this policy added to its allowed
-    /// range: "(the ε of egreedy)", "(θ is the log of the τ of softmax)".
-    fn explain(self, mut e: ParameterError, what: &str) -> ParameterError {
-        e.allowed = format!("{} ({what} {} of {})", e.allowed, self.parameter_symbol(), self.name());
-        e
-    }
-}
-
-/// A policy and its settings.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct PolicySpec {
-    /// Which policy.
-    pub kind: PolicyKind,
-    /// Temperature of MBE's and VDBE-Softmax's exploring Boltzmann actions
-    /// over values scaled to [−1, 1] (default 1: the paper for VDBE, our
-    /// choice for MBE).
-    pub boltzmann_temperature: f64,
-}
-
-impl PolicySpec {
-    /// `kind` with the default Boltzmann temperature.
-    pub fn new(kind: PolicyKind) -> Self {
-        Self { kind, boltzmann_temperature: MaxBoltzmann::DEFAULT_TEMPERATURE }
-    }
-}
-
-/// Who sets the exploration parameter.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "control", rename_all = "kebab-case")]
-pub enum ControlSpec {
-    /// A constant, in value space (ε, τ or φ).
-    Fixed {
-        /// The constant.
-        value: f64,
-    },
-    /// REC's local variant.
-    RecLocal(RecParams),
-    /// REC's global variant.
-    RecGlobal(RecParams),
-}
-
-impl ControlSpec {
-    /// The name used in configuration files and outputs.
-    pub fn name(&self) -> &'static str {
-        match self {
-            ControlSpec::Fixed { .. } => "fixed",
-            ControlSpec::RecLocal(_) => "rec-local",
-            ControlSpec::RecGlobal(_) => "rec-global",
-        }
-    }
 }
 
 /// How long a run is.
@@ -278,7 +152,7 @@ pub enum Horizon {
 
 /// Everything one cell of an experiment needs: its runs differ only in their
 /// random streams.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CellSpec {
     /// The task.
     pub environment: EnvironmentSpec,
@@ -294,7 +168,74 @@ pub struct CellSpec {
     pub curve_bin: u64,
 }
 
+/// The choice `setting` names, read with `from_name`.
+fn choice<K>(
+    lookup: &dyn Lookup,
+    setting: &'static Setting,
+    from_name: fn(&str) -> Option<K>,
+) -> Result<K, SettingError> {
+    let name = lookup.text(setting).ok_or(SettingError::Missing(setting))?;
+    from_name(&name).ok_or_else(|| SettingError::Conflict {
+        setting,
+        value: format!("{name:?}"),
+        allowed: setting.ty.describe(),
+    })
+}
+
 impl CellSpec {
+    /// Builds a cell on `environment` from its other settings (defaults for
+    /// those unset), validated: the policy, the control, the agent, the
+    /// run's length. Every setting is read from its declaration.
+    ///
+    /// # Errors
+    /// A missing required setting, a value out of range
+    /// ([`SettingError::Invalid`], naming the setting by its
+    /// [`name`](Setting::name)), or a control the task cannot use.
+    pub fn build(environment: EnvironmentSpec, lookup: &dyn Lookup) -> Result<Self, SettingError> {
+        let alpha = lookup.required_number(&AGENT_ALPHA)?;
+        let agent = QLambdaParams {
+            alpha,
+            gamma: lookup.required_number(&AGENT_GAMMA)?,
+            lambda: lookup.required_number(&AGENT_LAMBDA)?,
+            trace_threshold: lookup.number_or(&TRACE_THRESHOLD, QLambdaParams::DEFAULT_TRACE_THRESHOLD),
+            zero_other_traces: lookup.bool_or(&ZERO_OTHER_TRACES, false),
+            q_init: lookup.number_or(&Q_INIT, 0.0),
+        };
+        let kind = choice(lookup, &EXPLORATION_POLICY, PolicyKind::from_name)?;
+        let policy = PolicySpec::build(kind, lookup);
+        let control_kind = choice(lookup, &EXPLORATION_CONTROL, ControlKind::from_name)?;
+        let control = ControlSpec::build(control_kind, kind, alpha, lookup)?;
+        let decl = environment.decl();
+        let count = |setting: &'static Setting, default: Option<u64>| {
+            lookup.integer(setting).or(default).ok_or(SettingError::Missing(setting))
+        };
+        let horizon = match decl.default_max_episode_steps {
+            None => Horizon::Steps { steps: count(&RUN_STEPS, None)? },
+            limit => Horizon::Episodes {
+                episodes: count(&RUN_EPISODES, None)?,
+                max_steps: count(&MAX_EPISODE_STEPS, limit)?,
+            },
+        };
+        let default_bin = match horizon {
+            Horizon::Steps { .. } => 100,
+            Horizon::Episodes { .. } => 1,
+        };
+        let curve_bin = count(&CURVE_BIN, Some(default_bin))?;
+        if control_kind.decl().needs_episodes && !decl.is_episodic() {
+            return Err(SettingError::Conflict {
+                setting: &EXPLORATION_CONTROL,
+                value: format!("{:?}", control_kind.decl().name),
+                allowed: format!(
+                    "\"fixed\" or \"rec-local\" for {}: {} learns from episode returns, \
+                     and a continuing task has one endless episode",
+                    decl.name,
+                    control_kind.decl().name
+                ),
+            });
+        }
+        Ok(CellSpec { environment, agent, policy, control, horizon, curve_bin }.validated()?)
+    }
+
     /// Checks every setting, naming the first that is out of range: those of
     /// the parts, a fixed value in its policy's range (ε ∈ [0, 1], τ and
     /// φ > 0), REC's θ bounds in it too (ε ∈ [0, 1]; |log τ|, |log φ| ≤ 700),

@@ -35,7 +35,7 @@
 mod keys;
 mod sweep;
 
-pub use keys::{KEYS, Key, Kind, reference_markdown};
+pub use keys::{KEYS, NAME, RUNS, SEED, keys, reference_markdown, reference_markdown_with};
 pub use sweep::Axis;
 
 use std::cell::RefCell;
@@ -43,13 +43,11 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use toml::Value;
 
-use rec_lambda::ParameterError;
-use rec_lambda::agent::QLambdaParams;
-use rec_lambda::control::RecParams;
-use rec_lambda::env::{MOUNTAIN_CAR_BINS, TwoGoalSettings};
 use rec_lambda::experiment::{
-    CellSpec, ControlSpec, EnvironmentSpec, Horizon, MetricNames, PolicyKind, PolicySpec, metric_names,
+    AGENT_ALPHA, AGENT_GAMMA, AGENT_LAMBDA, CellSpec, ENVIRONMENT_KIND, EXPLORATION_CONTROL, EXPLORATION_POLICY,
+    MetricNames, Registry, metric_names,
 };
+use rec_lambda::settings::{Lookup, Setting, SettingError, SettingValue};
 
 /// A problem with an experiment's configuration.
 #[derive(Debug, thiserror::Error)]
@@ -86,7 +84,7 @@ pub enum ConfigError {
         allowed: String,
     },
     /// A required setting is absent.
-    #[error("missing setting `{key}`{}", keys::missing_hint(key))]
+    #[error("missing setting `{key}`{}", keys::missing_hint(&keys::KEYS, key))]
     Missing {
         /// The dotted key.
         key: String,
@@ -230,87 +228,142 @@ pub struct Experiment {
 }
 
 /// Output columns every experiment has, in order.
-const BASE_COLUMNS: [&str; 6] =
-    ["environment.kind", "exploration.policy", "exploration.control", "agent.alpha", "agent.lambda", "agent.gamma"];
+const BASE_COLUMNS: [&Setting; 6] =
+    [&ENVIRONMENT_KIND, &EXPLORATION_POLICY, &EXPLORATION_CONTROL, &AGENT_ALPHA, &AGENT_LAMBDA, &AGENT_GAMMA];
+
+/// The settings as written, one sweep axis per setting present, in schema order.
+type Axes = Vec<(&'static Setting, Axis)>;
 
 impl Experiment {
-    /// Reads an experiment from TOML text with `overrides` applied on top.
+    /// Reads an experiment from TOML text with `overrides` applied on top,
+    /// for the built-in tasks.
+    ///
+    /// # Errors
+    /// Invalid TOML, an unknown key, a wrong type, a value out of range, a
+    /// missing required setting, a setting no cell reads: a [`ConfigError`]
+    /// that names the key and says what is allowed.
     pub fn from_toml(text: &str, overrides: &[Override]) -> Result<Self, ConfigError> {
+        Self::from_toml_with(text, overrides, &Registry::new())
+    }
+
+    /// Reads an experiment whose `environment.kind` may also name a task of
+    /// `registry`.
+    ///
+    /// # Errors
+    /// As [`from_toml`](Self::from_toml).
+    pub fn from_toml_with(text: &str, overrides: &[Override], registry: &Registry) -> Result<Self, ConfigError> {
+        let schema = keys::keys(registry);
+        let settings = Self::parse(text, overrides)?;
+        let axes = Self::axes(&schema, &settings)?;
+        let single = |setting: &Setting| axes.iter().find(|(s, _)| s.path == setting.path).map(|(_, a)| &a.values[0]);
+        let name = single(&NAME).ok_or(ConfigError::Missing { key: NAME.path.into() })?;
+        let name = name.as_str().expect("checked as text").to_string();
+        let runs = single(&RUNS).ok_or(ConfigError::Missing { key: RUNS.path.into() })?;
+        let runs = keys::as_u64(RUNS.path, runs)?;
+        let seed = single(&SEED).map_or(Ok(keys::DEFAULT_SEED), |v| keys::as_u64(SEED.path, v))?;
+        let columns = Self::columns(&axes);
+        let used = RefCell::new(BTreeSet::new());
+        let cells = Self::cells(&schema, &axes, &columns, registry, &used)?;
+        for setting in [&NAME, &RUNS, &SEED] {
+            used.borrow_mut().insert(setting.path);
+        }
+        if let Some((unused, _)) = axes.iter().find(|(s, _)| !used.borrow().contains(s.path)) {
+            return Err(ConfigError::Unused { key: unused.path.to_string(), why: keys::unused_reason(unused) });
+        }
+        let metrics = Self::common_metrics(&cells)?;
+        let columns = columns.iter().map(|c| keys::column_name(c.path).to_string()).collect();
+        Ok(Self { name, seed, runs, columns, cells, metrics, settings })
+    }
+
+    /// Step 1: the TOML text with the overrides applied.
+    fn parse(text: &str, overrides: &[Override]) -> Result<toml::Table, ConfigError> {
         let mut settings: toml::Table = text.parse().map_err(|e: toml::de::Error| ConfigError::Parse(e.to_string()))?;
         for o in overrides {
             o.apply(&mut settings)?;
         }
-        let mut present = BTreeMap::new();
-        flatten("", &settings, &mut present)?;
+        Ok(settings)
+    }
 
-        let mut axes = BTreeMap::new();
-        for key in KEYS {
-            if let Some(value) = present.get(key.path) {
-                let axis = sweep::axis(key.path, value, key.kind.is_list())?;
-                if axis.swept && !key.sweepable {
-                    return Err(ConfigError::NotSweepable { key: key.path.into() });
+    /// Step 2: every setting present as a sweep axis, each value checked
+    /// against the setting's declared type.
+    fn axes(schema: &[&'static Setting], settings: &toml::Table) -> Result<Axes, ConfigError> {
+        let mut present = BTreeMap::new();
+        flatten(schema, "", settings, &mut present)?;
+        let mut axes = Vec::new();
+        for &setting in schema {
+            if let Some(value) = present.get(setting.path) {
+                let axis = sweep::axis(setting.path, value, setting.ty.is_list())?;
+                if axis.swept && !setting.sweepable {
+                    return Err(ConfigError::NotSweepable { key: setting.path.into() });
                 }
                 for v in &axis.values {
-                    key.kind.check(key.path, v)?;
+                    keys::check(setting, v)?;
                 }
-                axes.insert(key.path, axis);
+                axes.push((setting, axis));
             }
         }
+        Ok(axes)
+    }
 
-        let single = |path: &str| axes.get(path).map(|a: &Axis| &a.values[0]);
-        let name = single("name").ok_or(ConfigError::Missing { key: "name".into() })?;
-        let name = name.as_str().expect("checked as text").to_string();
-        let runs = single("run.runs").ok_or(ConfigError::Missing { key: "run.runs".into() })?;
-        let runs = keys::as_u64("run.runs", runs)?;
-        if runs == 0 {
-            return Err(ConfigError::invalid("run.runs", "0", "runs ≥ 1"));
-        }
-        let seed = single("run.seed").map_or(Ok(keys::DEFAULT_SEED), |v| keys::as_u64("run.seed", v))?;
-
-        let columns: Vec<&str> = BASE_COLUMNS
-            .into_iter()
-            .chain(
-                axes.iter()
-                    .filter(|(path, axis)| {
-                        !BASE_COLUMNS.contains(path)
-                            && (axis.swept || (path.starts_with("environment.") && **path != "environment.kind"))
-                    })
-                    .map(|(path, _)| *path),
-            )
+    /// Step 3: the columns that tell cells apart: the base columns, every
+    /// swept setting, and every environment setting given.
+    /// The extra columns are in the order of their paths (as since the
+    /// first release: existing result files keep their column order).
+    fn columns(axes: &Axes) -> Vec<&'static Setting> {
+        let mut extra: Vec<&'static Setting> = axes
+            .iter()
+            .filter(|(setting, axis)| {
+                !BASE_COLUMNS.contains(setting)
+                    && (axis.swept || (setting.path.starts_with("environment.") && **setting != ENVIRONMENT_KIND))
+            })
+            .map(|(setting, _)| *setting)
             .collect();
+        extra.sort_by_key(|setting| setting.path);
+        BASE_COLUMNS.into_iter().chain(extra).collect()
+    }
 
-        let used = RefCell::new(BTreeSet::new());
-        let ordered: Vec<(&str, &Axis)> = KEYS.iter().filter_map(|k| axes.get(k.path).map(|a| (k.path, a))).collect();
-        let lengths: Vec<usize> = ordered.iter().map(|(_, a)| a.values.len()).collect();
-        let swept: Vec<&str> = ordered.iter().filter(|(_, a)| a.swept).map(|(path, _)| *path).collect();
+    /// Step 4: one cell per combination of the axes' values (the last axis
+    /// varying fastest), each built from the declarations.
+    fn cells<'a>(
+        schema: &[&'static Setting],
+        axes: &'a Axes,
+        columns: &[&'static Setting],
+        registry: &Registry,
+        used: &'a RefCell<BTreeSet<&'static str>>,
+    ) -> Result<Vec<Cell>, ConfigError> {
+        let lengths: Vec<usize> = axes.iter().map(|(_, a)| a.values.len()).collect();
+        let swept: Vec<&'static Setting> = axes.iter().filter(|(_, a)| a.swept).map(|(s, _)| *s).collect();
         if sweep::cell_count(&lengths).is_none() {
             let sizes: Vec<String> =
-                ordered.iter().filter(|(_, a)| a.swept).map(|(_, a)| a.values.len().to_string()).collect();
+                axes.iter().filter(|(_, a)| a.swept).map(|(_, a)| a.values.len().to_string()).collect();
+            let names: Vec<&str> = swept.iter().map(|s| s.path).collect();
             return Err(ConfigError::invalid(
-                &swept.join(" × "),
+                &names.join(" × "),
                 &format!("{} values", sizes.join(" × ")),
                 &format!("at most {} cells in one experiment (sweep fewer values)", sweep::MAX_CELLS),
             ));
         }
         let mut cells = Vec::new();
         for combination in sweep::product(&lengths) {
-            let values: BTreeMap<&str, &Value> =
-                ordered.iter().zip(&combination).map(|((path, axis), &i)| (*path, &axis.values[i])).collect();
-            let resolved = Resolved { values: &values, swept: &swept, used: &used };
-            let spec = resolved.cell()?;
-            let labels = columns.iter().map(|c| resolved.label(c, &spec)).collect();
+            let values: Vec<(&'static Setting, &Value)> =
+                axes.iter().zip(&combination).map(|((setting, axis), &i)| (*setting, &axis.values[i])).collect();
+            let resolved = Resolved { schema, values: &values, swept: &swept, used };
+            let spec = resolved.cell(registry)?;
+            let labels = columns
+                .iter()
+                .map(|c| keys::label(resolved.value(c.path).expect("base columns are required")))
+                .collect();
             cells.push(Cell { spec, labels });
         }
-        for key in ["name", "run.runs", "run.seed"] {
-            used.borrow_mut().insert(key);
-        }
-        if let Some(unused) = axes.keys().find(|k| !used.borrow().contains(*k)) {
-            return Err(ConfigError::Unused { key: unused.to_string(), why: keys::unused_reason(unused) });
-        }
+        Ok(cells)
+    }
+
+    /// Step 5: what every cell measures, the same for all.
+    fn common_metrics(cells: &[Cell]) -> Result<MetricNames, ConfigError> {
         let metrics = metric_names(&cells[0].spec);
         if let Some(other) = cells.iter().find(|c| metric_names(&c.spec) != metrics) {
             return Err(ConfigError::invalid(
-                "environment.kind",
+                ENVIRONMENT_KIND.path,
                 other.spec.environment.kind(),
                 &format!(
                     "tasks that measure the same as {} (one experiment cannot mix continuing and episodic tasks)",
@@ -318,8 +371,7 @@ impl Experiment {
                 ),
             ));
         }
-        let columns = columns.iter().map(|c| keys::column_name(c).to_string()).collect();
-        Ok(Self { name, seed, runs, columns, cells, metrics, settings })
+        Ok(metrics)
     }
 
     /// Total agent steps of the experiment (an upper bound for episodic tasks),
@@ -331,176 +383,84 @@ impl Experiment {
 
 /// Collects every leaf setting as `dotted.path ↦ value`; a table is a section
 /// unless its path is a setting (then it is a range).
-fn flatten<'a>(prefix: &str, table: &'a toml::Table, out: &mut BTreeMap<String, &'a Value>) -> Result<(), ConfigError> {
+fn flatten<'a>(
+    schema: &[&'static Setting],
+    prefix: &str,
+    table: &'a toml::Table,
+    out: &mut BTreeMap<String, &'a Value>,
+) -> Result<(), ConfigError> {
     for (name, value) in table {
         let path = if prefix.is_empty() { name.clone() } else { format!("{prefix}.{name}") };
-        if keys::find(&path).is_some() {
+        if keys::find(schema, &path).is_some() {
             out.insert(path, value);
-        } else if let (Value::Table(inner), true) = (value, keys::is_section(&path)) {
-            flatten(&path, inner, out)?;
+        } else if let (Value::Table(inner), true) = (value, keys::is_section(schema, &path)) {
+            flatten(schema, &path, inner, out)?;
         } else {
-            return Err(ConfigError::UnknownKey { allowed: keys::allowed_in(prefix), key: path });
+            return Err(ConfigError::UnknownKey { allowed: keys::allowed_in(schema, prefix), key: path });
         }
     }
     Ok(())
 }
 
-/// One combination of sweep values, read into a [`CellSpec`]. Records which
-/// keys it read, so keys that no cell reads can be reported.
+/// One combination of sweep values, read into a [`CellSpec`] by the
+/// concepts' builders. Records which settings they read, so settings that
+/// no cell reads can be reported.
 struct Resolved<'a> {
-    values: &'a BTreeMap<&'a str, &'a Value>,
-    /// The swept keys, which tell one cell from another in messages.
-    swept: &'a [&'a str],
+    schema: &'a [&'static Setting],
+    values: &'a [(&'static Setting, &'a Value)],
+    /// The swept settings, which tell one cell from another in messages.
+    swept: &'a [&'static Setting],
     used: &'a RefCell<BTreeSet<&'static str>>,
 }
 
+impl Lookup for Resolved<'_> {
+    fn get(&self, setting: &'static Setting) -> Option<SettingValue> {
+        let value = self.value(setting.path)?;
+        self.used.borrow_mut().insert(setting.path);
+        Some(keys::check(setting, value).expect("checked when the axes were read"))
+    }
+}
+
 impl Resolved<'_> {
-    fn get(&self, path: &'static str) -> Option<&Value> {
-        let value = self.values.get(path).copied();
-        if value.is_some() {
-            self.used.borrow_mut().insert(path);
-        }
-        value
+    fn value(&self, path: &str) -> Option<&Value> {
+        self.values.iter().find(|(s, _)| s.path == path).map(|(_, v)| *v)
     }
 
-    fn required(&self, path: &'static str) -> Result<&Value, ConfigError> {
-        self.get(path).ok_or(ConfigError::Missing { key: path.into() })
+    fn cell(&self, registry: &Registry) -> Result<CellSpec, ConfigError> {
+        let kind = self.text(&ENVIRONMENT_KIND).ok_or(ConfigError::Missing { key: ENVIRONMENT_KIND.path.into() })?;
+        let choice = registry.environment(&kind).ok_or_else(|| {
+            ConfigError::invalid(
+                ENVIRONMENT_KIND.path,
+                &format!("{kind:?}"),
+                &format!("one of {}", registry.environment_names().join(", ")),
+            )
+        })?;
+        let environment = choice.build(self).map_err(|e| self.locate(e))?;
+        CellSpec::build(environment, self).map_err(|e| self.locate(e))
     }
 
-    fn float(&self, path: &'static str) -> Result<f64, ConfigError> {
-        Ok(keys::as_f64(self.required(path)?))
-    }
-
-    fn float_or(&self, path: &'static str, default: f64) -> f64 {
-        self.get(path).map_or(default, keys::as_f64)
-    }
-
-    fn text(&self, path: &'static str) -> Result<&str, ConfigError> {
-        Ok(self.required(path)?.as_str().expect("checked as text"))
-    }
-
-    fn count_or(&self, path: &'static str, default: Option<u64>) -> Result<u64, ConfigError> {
-        match (self.get(path), default) {
-            (Some(v), _) => keys::as_u64(path, v),
-            (None, Some(d)) => Ok(d),
-            (None, None) => Err(ConfigError::Missing { key: path.into() }),
-        }
-    }
-
-    fn cell(&self) -> Result<CellSpec, ConfigError> {
-        let environment = match self.text("environment.kind")? {
-            "crawler" => {
-                EnvironmentSpec::Crawler { reward_noise_sd: self.float_or("environment.reward_noise_sd", 1.0) }
+    /// Turns a builder's error into one that names the configuration key
+    /// and, in a sweep, the cell.
+    fn locate(&self, e: SettingError) -> ConfigError {
+        let e = match e {
+            SettingError::Missing(setting) => return ConfigError::Missing { key: setting.path.into() },
+            SettingError::Conflict { setting, value, allowed } => {
+                return ConfigError::Invalid { key: setting.path.into(), value, allowed };
             }
-            "mountain-car" => EnvironmentSpec::MountainCar { bins: self.bins() },
-            _ => EnvironmentSpec::TwoGoalMountainCar { bins: self.bins(), settings: self.two_goal_settings()? },
+            SettingError::Invalid(e) => e,
         };
-        let alpha = self.float("agent.alpha")?;
-        let agent = QLambdaParams {
-            alpha,
-            gamma: self.float("agent.gamma")?,
-            lambda: self.float("agent.lambda")?,
-            trace_threshold: self.float_or("agent.trace_threshold", QLambdaParams::DEFAULT_TRACE_THRESHOLD),
-            zero_other_traces: self.get("agent.zero_other_traces").and_then(Value::as_bool).unwrap_or(false),
-        };
-        let kind = keys::policy_kind(self.text("exploration.policy")?);
-        let policy = PolicySpec {
-            kind,
-            boltzmann_temperature: self
-                .float_or("exploration.boltzmann_temperature", PolicySpec::new(kind).boltzmann_temperature),
-        };
-        let control = match self.text("exploration.control")? {
-            "fixed" => ControlSpec::Fixed { value: self.float("exploration.value")? },
-            "rec-local" => ControlSpec::RecLocal(self.rec(kind, alpha)),
-            _ => ControlSpec::RecGlobal(self.rec(kind, alpha)),
-        };
-        let horizon = match environment.default_max_episode_steps() {
-            None => Horizon::Steps { steps: self.count_or("run.steps", None)? },
-            limit => Horizon::Episodes {
-                episodes: self.count_or("run.episodes", None)?,
-                max_steps: self.count_or("run.max_episode_steps", limit)?,
-            },
-        };
-        let default_bin = match horizon {
-            Horizon::Steps { .. } => 100,
-            Horizon::Episodes { .. } => 1,
-        };
-        let curve_bin = self.count_or("run.curve_bin", Some(default_bin))?;
-        if matches!((control, horizon), (ControlSpec::RecGlobal(_), Horizon::Steps { .. })) {
-            return Err(ConfigError::invalid(
-                "exploration.control",
-                "\"rec-global\"",
-                &format!(
-                    "\"fixed\" or \"rec-local\" for {}: rec-global learns from episode returns, \
-                     and a continuing task has one endless episode",
-                    environment.kind()
-                ),
-            ));
-        }
-        CellSpec { environment, agent, policy, control, horizon, curve_bin }.validated().map_err(|e| self.locate(e))
-    }
-
-    fn bins(&self) -> [usize; 2] {
-        self.get("environment.bins").map_or(MOUNTAIN_CAR_BINS, |v| {
-            let bins = v.as_array().expect("checked as a list of 2");
-            [0, 1].map(|i| bins[i].as_integer().expect("checked as integers") as usize)
-        })
-    }
-
-    /// The two-goal settings: the defaults, with every key the cell sets.
-    fn two_goal_settings(&self) -> Result<TwoGoalSettings, ConfigError> {
-        let mut table = toml::Table::new();
-        for &path in keys::TWO_GOAL_KEYS {
-            if let Some(value) = self.get(path) {
-                let value = match value {
-                    // Integers are numbers here, as everywhere in the file.
-                    Value::Integer(i) => Value::Float(*i as f64),
-                    Value::Array(items) => Value::Array(items.iter().map(|v| Value::Float(keys::as_f64(v))).collect()),
-                    other => other.clone(),
-                };
-                table.insert(keys::column_name(path).into(), value);
-            }
-        }
-        Value::Table(table).try_into().map_err(|e: toml::de::Error| ConfigError::Parse(e.to_string()))
-    }
-
-    fn rec(&self, kind: PolicyKind, alpha: f64) -> RecParams {
-        let defaults = RecParams::defaults(kind.scale(), self.float_or("rec.step_size", alpha));
-        let mut rec = defaults;
-        rec.bounds.theta_min = self.float_or("rec.theta_min", defaults.bounds.theta_min);
-        rec.bounds.theta_max = self.float_or("rec.theta_max", defaults.bounds.theta_max);
-        rec.bounds.sigma_min = self.float_or("rec.sigma_min", defaults.bounds.sigma_min);
-        rec.bounds.sigma_max = self.float_or("rec.sigma_max", defaults.bounds.sigma_max);
-        rec.mu_init = self.float_or("rec.mu_init", defaults.mu_init);
-        rec.sigma_init = self.float_or("rec.sigma_init", defaults.sigma_init);
-        rec
-    }
-
-    /// Turns a library range error into one that names the configuration key.
-    fn locate(&self, e: ParameterError) -> ConfigError {
-        let key = keys::path_of(e.name);
+        let key = keys::path_of(self.schema, e.name);
         let cell: Vec<String> = self
             .swept
             .iter()
-            .map(|k| format!("{} = {}", keys::column_name(k), keys::value_text(self.values[k])))
+            .map(|s| {
+                format!("{} = {}", keys::column_name(s.path), keys::value_text(self.value(s.path).expect("swept")))
+            })
             .collect();
         let allowed =
             if cell.is_empty() { e.allowed } else { format!("{} (in the cell {})", e.allowed, cell.join(", ")) };
         // As the user wrote it where the file sets it (`bins = [a, b]`), else the default's value.
-        let value = self.values.get(key.as_str()).map_or_else(|| keys::number_text(e.value), |v| keys::value_text(v));
+        let value = self.value(&key).map_or_else(|| keys::number_text(e.value), keys::value_text);
         ConfigError::Invalid { key, value, allowed }
-    }
-
-    /// The printable value of column `path` for this cell.
-    fn label(&self, path: &str, spec: &CellSpec) -> String {
-        match path {
-            "environment.kind" => spec.environment.kind().into(),
-            "exploration.policy" => spec.policy.kind.name().into(),
-            "exploration.control" => spec.control.name().into(),
-            "agent.alpha" => spec.agent.alpha.to_string(),
-            "agent.lambda" => spec.agent.lambda.to_string(),
-            "agent.gamma" => spec.agent.gamma.to_string(),
-            _ => keys::label(self.values[path]),
-        }
     }
 }
