@@ -78,8 +78,11 @@ fn a_small_run_writes_the_three_files_with_the_named_columns() {
     assert_eq!(manifest["agent_steps"], 8 * 20 * 300);
     assert_eq!(manifest["cells"].as_array().unwrap().len(), 8);
     assert_eq!(manifest["cells"][0]["spec"]["agent"]["trace_threshold"], 0.001);
-    assert!(manifest["wall_time_seconds"].as_f64().unwrap() > 0.0);
-    assert!(manifest["agent_steps_per_second"].as_f64().unwrap() > 0.0);
+    let timing: serde_json::Value = serde_json::from_str(&read(&out.join("timing.json"))).unwrap();
+    assert_eq!(timing["agent_steps"], 8 * 20 * 300);
+    assert!(timing["wall_time_seconds"].as_f64().unwrap() > 0.0);
+    assert!(timing["agent_steps_per_second"].as_f64().unwrap() > 0.0);
+    assert!(timing["cells"].as_array().unwrap().iter().all(|c| c["computed_now"] == true));
     assert_eq!(manifest["crate_version"], env!("CARGO_PKG_VERSION"));
 }
 

@@ -127,7 +127,6 @@ fn three_shards_merged_equal_the_single_run() {
 }
 
 #[test]
-#[ignore = "needs manifest.json without the invocation's timing (crates/sweep/src/output/mod.rs)"]
 fn sharded_and_merged_manifest_equals_the_single_run_byte_for_byte() {
     let (dir, file) = setup();
     let whole = dir.path().join("whole");

@@ -397,6 +397,12 @@ pub fn write_report(dir: &Path, paper: Paper, setup: &Setup) -> Result<PathBuf, 
     let manifest = fs::read_to_string(dir.join("rec").join("manifest.json"))
         .map_err(|source| ReportError::Io { path: dir.join("rec/manifest.json"), source })?;
     let manifest: serde_json::Value = serde_json::from_str(&manifest).unwrap_or_default();
+    // How long the REC experiment took: from the run's timing file; a
+    // directory written before timing.json existed has it in the manifest.
+    let timing: serde_json::Value = fs::read_to_string(dir.join("rec").join(rec_lambda_sweep::driver::TIMING_FILE))
+        .ok()
+        .and_then(|text| serde_json::from_str(&text).ok())
+        .unwrap_or_else(|| manifest.clone());
 
     let mut md = String::new();
     let _ = writeln!(md, "# Reproduction report: {}\n", paper.title());
@@ -409,9 +415,9 @@ pub fn write_report(dir: &Path, paper: Paper, setup: &Setup) -> Result<PathBuf, 
         manifest["crate_version"].as_str().unwrap_or("?"),
         manifest["seed"],
         manifest["runs"],
-        manifest["wall_time_seconds"].as_f64().unwrap_or(f64::NAN),
-        manifest["threads"],
-        manifest["agent_steps_per_second"].as_f64().unwrap_or(f64::NAN) / 1e6,
+        timing["wall_time_seconds"].as_f64().unwrap_or(f64::NAN),
+        timing["threads"],
+        timing["agent_steps_per_second"].as_f64().unwrap_or(f64::NAN) / 1e6,
     );
     let _ = writeln!(md, "## Verdicts\n");
     let _ = writeln!(md, "| claim (MODEL.md §6) | verdict |\n|---|---|");

@@ -58,7 +58,7 @@ use crate::output::parts::{
     self, AssembleError, CRATE_VERSION, Part, PartStore, PartsConfig, PartsError, WorkItem, assemble, chunk_count,
     config_hash, plan,
 };
-use crate::output::{CellRecord, OutputError, RunInfo, write_results};
+use crate::output::{OutputError, write_results};
 use rec_lambda::experiment::{NumericalError, fold, run_chunks};
 
 /// Which part of the work one invocation does: shard `index` of `count`.
@@ -517,13 +517,6 @@ fn write_result_files(
     stats: &[rec_lambda::experiment::CellStats],
     timing: &Timing,
 ) -> Result<(), DriverError> {
-    let records: Vec<CellRecord> =
-        timing.cells.iter().map(|c| CellRecord { computed_now: c.computed_now, seconds: c.seconds }).collect();
-    let info = RunInfo {
-        threads: timing.threads,
-        wall_time_seconds: timing.wall_time_seconds,
-        agent_steps: timing.agent_steps,
-    };
-    write_results(out, experiment, stats, &records, &info)?;
+    write_results(out, experiment, stats)?;
     timing.write(out)
 }

@@ -28,33 +28,6 @@ pub struct OutputError {
     pub source: std::io::Error,
 }
 
-/// How the experiment ran, for the manifest.
-#[derive(Debug, Clone, Serialize)]
-pub struct RunInfo {
-    /// Worker threads.
-    pub threads: usize,
-    /// Wall time of the runs, in seconds.
-    pub wall_time_seconds: f64,
-    /// Agent steps taken.
-    pub agent_steps: u64,
-}
-
-impl RunInfo {
-    /// Agent steps per second of wall time.
-    pub fn steps_per_second(&self) -> f64 {
-        self.agent_steps as f64 / self.wall_time_seconds
-    }
-}
-
-/// How one cell's results came about, for the manifest.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct CellRecord {
-    /// Computed by this invocation (not resumed from an earlier one, or merged).
-    pub computed_now: bool,
-    /// Wall time of its computation, in seconds.
-    pub seconds: f64,
-}
-
 /// The header of `summary.csv` for an experiment with these settings columns
 /// and metrics: the settings, then [`RUNS`], [`MEAN`] with its standard error
 /// and 95% interval, then each further summary metric with its standard error
@@ -86,25 +59,24 @@ fn with_sem(metric: &str) -> [String; 2] {
 
 /// Writes the result files of `experiment` into `dir` (created if needed):
 /// `summary.csv`, `curves.csv`, `states.csv` and `manifest.json`.
-/// `stats[i]` and `records[i]` belong to `experiment.cells[i]`.
+/// `stats[i]` belongs to `experiment.cells[i]`.
+///
+/// Every byte depends on the experiment and the statistics only, so a
+/// resumed run or a merge of shards writes the same files as one
+/// uninterrupted run; how an invocation went (threads, times) is the sweep
+/// driver's `timing.json`.
 ///
 /// # Errors
 ///
 /// `dir` cannot be created, or a file in it cannot be written or renamed
 /// into place; the error names the path.
-pub fn write_results(
-    dir: &Path,
-    experiment: &Experiment,
-    stats: &[CellStats],
-    records: &[CellRecord],
-    info: &RunInfo,
-) -> Result<(), OutputError> {
+pub fn write_results(dir: &Path, experiment: &Experiment, stats: &[CellStats]) -> Result<(), OutputError> {
     let names = &experiment.metrics;
     fs::create_dir_all(dir).map_err(|source| OutputError { path: dir.into(), source })?;
     write_atomically(&dir.join("summary.csv"), &summary_csv(experiment, names, stats))?;
     write_atomically(&dir.join("curves.csv"), &curves_csv(experiment, names, stats))?;
     write_atomically(&dir.join("states.csv"), &states_csv(experiment, names, stats))?;
-    write_atomically(&dir.join("manifest.json"), &manifest_json(experiment, names, records, info))
+    write_atomically(&dir.join("manifest.json"), &manifest_json(experiment, names, stats))
 }
 
 fn summary_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]) -> Vec<u8> {
@@ -166,15 +138,15 @@ fn states_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats])
     csv.into_inner().expect("writing to memory cannot fail")
 }
 
-fn manifest_json(experiment: &Experiment, names: &MetricNames, records: &[CellRecord], info: &RunInfo) -> Vec<u8> {
+/// The experiment as run: its settings, every cell's resolved settings and
+/// key, the configuration hash, seed, runs, crate version and the agent
+/// steps of all the runs. Nothing about the invocation that wrote it.
+fn manifest_json(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]) -> Vec<u8> {
     #[derive(Serialize)]
     struct Cell<'a> {
         labels: &'a [String],
         key: u64,
         spec: &'a rec_lambda::experiment::CellSpec,
-        /// Parts of this cell computed by this invocation, and their wall time.
-        computed_now: bool,
-        seconds: f64,
     }
     #[derive(Serialize)]
     struct Manifest<'a> {
@@ -183,10 +155,7 @@ fn manifest_json(experiment: &Experiment, names: &MetricNames, records: &[CellRe
         config_hash: String,
         seed: u64,
         runs: u64,
-        threads: usize,
-        wall_time_seconds: f64,
         agent_steps: u64,
-        agent_steps_per_second: f64,
         columns: &'a [String],
         metrics: &'a MetricNames,
         settings: &'a toml::Table,
@@ -198,25 +167,11 @@ fn manifest_json(experiment: &Experiment, names: &MetricNames, records: &[CellRe
         config_hash: format!("{:016x}", parts::config_hash(experiment)),
         seed: experiment.seed,
         runs: experiment.runs,
-        threads: info.threads,
-        wall_time_seconds: info.wall_time_seconds,
-        agent_steps: info.agent_steps,
-        agent_steps_per_second: info.steps_per_second(),
+        agent_steps: stats.iter().map(|s| s.agent_steps).sum(),
         columns: &experiment.columns,
         metrics: names,
         settings: &experiment.settings,
-        cells: experiment
-            .cells
-            .iter()
-            .zip(records)
-            .map(|(c, r)| Cell {
-                labels: &c.labels,
-                key: c.spec.key(),
-                spec: &c.spec,
-                computed_now: r.computed_now,
-                seconds: r.seconds,
-            })
-            .collect(),
+        cells: experiment.cells.iter().map(|c| Cell { labels: &c.labels, key: c.spec.key(), spec: &c.spec }).collect(),
     };
     let mut json = serde_json::to_vec_pretty(&manifest).expect("the manifest always serialises");
     json.push(b'\n');
