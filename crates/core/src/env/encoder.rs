@@ -360,7 +360,7 @@ impl<E: ContinuousEnvironment, S: StateEncoder> Tabular<E, S> {
 
 impl<E: ContinuousEnvironment> Tabular<E, GridEncoder> {
     /// `env` through a [`GridEncoder`] with `bins` over its observation
-    /// bounds (for the mountain cars the the model document's grid is
+    /// bounds (for the mountain cars the model document's grid is
     /// [`MOUNTAIN_CAR_BINS`](super::MOUNTAIN_CAR_BINS)).
     ///
     /// ```

@@ -6,16 +6,15 @@
 //! draws its randomness (start states, reward noise) from the run's generator,
 //! passed in on every call, so a run is reproducible from its seed alone.
 
+mod continuous;
 mod crawler;
 mod encoder;
 mod mountain_car;
 
+pub use continuous::{ContinuousEnvironment, ObservationError, StepOutcome};
 pub use crawler::{CrawlerAction, CrawlingRobot, RewardModel, RewardModelError};
 pub use encoder::{GridEncoder, GridError, StateEncoder, Tabular};
-pub use mountain_car::{
-    ContinuousEnvironment, MOUNTAIN_CAR_BINS, MountainCar, ObservationError, StepOutcome, TwoGoalMountainCar,
-    TwoGoalSettings, TwoGoalSettingsError,
-};
+pub use mountain_car::{MOUNTAIN_CAR_BINS, MountainCar, TwoGoalMountainCar, TwoGoalSettings, TwoGoalSettingsError};
 
 use rand::Rng;
 
