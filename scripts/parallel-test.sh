@@ -27,13 +27,13 @@ cd "$tmp"
 "$bin" run "${sweep[@]}" --threads 1 --out whole >whole.out 2>&1 || { cat whole.out >&2; exit 1; }
 
 mkdir ok && (cd ok && REC_LAMBDA=$bin SHARDS=3 "$repo/scripts/parallel-sweep.sh" "${sweep[@]}" </dev/null)
-for f in summary.csv curves.csv states.csv; do
+for f in summary.csv curves.csv states.csv manifest.json; do
     if ! cmp "whole/$f" "ok/results/crawler/$f"; then
         echo "parallel-test: merged $f differs from the unsharded run's" >&2
         exit 1
     fi
 done
-echo "parallel-test: ok: 3 shards merged into summary.csv, curves.csv, states.csv identical to the unsharded run's"
+echo "parallel-test: ok: 3 shards merged into summary.csv, curves.csv, states.csv, manifest.json identical to the unsharded run's"
 
 # One shard fails: the recipe must exit non-zero before merging.
 cat >failing <<EOS

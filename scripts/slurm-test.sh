@@ -264,10 +264,10 @@ if ((failed || !merged)); then
     exit 1
 fi
 
-for f in summary.csv curves.csv states.csv; do
+for f in summary.csv curves.csv states.csv manifest.json; do
     if ! cmp "$tmp/whole/$f" "$tmp/merged/$f"; then
         echo "slurm-test: merged $f differs from the unsharded run's" >&2
         exit 1
     fi
 done
-say "ok: $tasks array tasks merged into summary.csv, curves.csv, states.csv identical to the unsharded run's"
+say "ok: $tasks array tasks merged into summary.csv, curves.csv, states.csv, manifest.json identical to the unsharded run's"
