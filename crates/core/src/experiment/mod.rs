@@ -32,6 +32,7 @@ use std::ops::Range;
 
 use rayon::prelude::*;
 
+use crate::agent::QLambda;
 use crate::control::ExplorationControl;
 use crate::env::Environment;
 use crate::policy::Policy;
@@ -77,7 +78,7 @@ pub fn run_cell(
 ) -> Result<CellStats, NumericalError> {
     let chunks: Vec<Range<u64>> =
         runs.clone().step_by(CHUNK_RUNS as usize).map(|start| start..(start + CHUNK_RUNS).min(runs.end)).collect();
-    fold(run_ranges(cell, seed, &chunks, on_run_done)?, runs)
+    fold(run_ranges(cell, seed, &chunks, on_run_done, None)?, runs)
         .map(|total| total.unwrap_or_else(|| CellStats::new(&metric_names(cell), bins(cell), 0)))
 }
 
@@ -93,7 +94,55 @@ pub fn run_chunks(
 ) -> Result<Vec<CellStats>, NumericalError> {
     let ranges: Vec<Range<u64>> =
         chunks.map(|k| (k as u64 * CHUNK_RUNS)..((k as u64 + 1) * CHUNK_RUNS).min(runs)).collect();
-    run_ranges(cell, seed, &ranges, on_run_done)
+    run_ranges(cell, seed, &ranges, on_run_done, None)
+}
+
+/// What [`run_chunks_observed`] hands over at the end of every run: the run
+/// index and the agent as the run left it (its learned `Q(s,a)`).
+pub type RunObserver<'a> = &'a (dyn Fn(u64, &QLambda) + Sync);
+
+/// [`run_chunks`], also calling `on_agent(run, agent)` once at the end of
+/// every run that finished with finite numbers, before `on_run_done(run)`,
+/// from the thread that ran it (so in no particular order across chunks).
+///
+/// The observer is called once per run, never inside the step loop, which
+/// stays monomorphised; the statistics, and every random draw, are those of
+/// [`run_chunks`] bit for bit.
+///
+/// ```
+/// use std::sync::Mutex;
+/// use rec_lambda::agent::QLambdaParams;
+/// use rec_lambda::control::RecParams;
+/// use rec_lambda::experiment::*;
+/// use rec_lambda::policy::ParameterScale;
+///
+/// let cell = CellSpec {
+///     environment: EnvironmentSpec::Crawler { reward_noise_sd: 1.0 },
+///     agent: QLambdaParams::new(1.0, 0.95, 0.9)?,
+///     policy: PolicySpec::new(PolicyKind::Egreedy),
+///     control: ControlSpec::RecLocal(RecParams::defaults(ParameterScale::Linear, 1.0)),
+///     horizon: Horizon::Steps { steps: 500 },
+///     curve_bin: 100,
+/// };
+/// let tables = Mutex::new(Vec::new());
+/// let observed = run_chunks_observed(&cell, 1, 10, 0..2, &|_| {}, &|run, agent| {
+///     tables.lock().unwrap().push((run, agent.table().to_vec()));
+/// })?;
+/// assert_eq!(observed, run_chunks(&cell, 1, 10, 0..2, &|_| {})?);
+/// assert_eq!(tables.into_inner().unwrap().len(), 10); // chunks 0 and 1: runs 0..8 and 8..10
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn run_chunks_observed(
+    cell: &CellSpec,
+    seed: u64,
+    runs: u64,
+    chunks: Range<usize>,
+    on_run_done: &(dyn Fn(u64) + Sync),
+    on_agent: RunObserver<'_>,
+) -> Result<Vec<CellStats>, NumericalError> {
+    let ranges: Vec<Range<u64>> =
+        chunks.map(|k| (k as u64 * CHUNK_RUNS)..((k as u64 + 1) * CHUNK_RUNS).min(runs)).collect();
+    run_ranges(cell, seed, &ranges, on_run_done, Some(on_agent))
 }
 
 /// Runs each range of runs as one chunk, in parallel; results in range order.
@@ -102,11 +151,15 @@ fn run_ranges(
     seed: u64,
     ranges: &[Range<u64>],
     on_run_done: &(dyn Fn(u64) + Sync),
+    on_agent: Option<RunObserver<'_>>,
 ) -> Result<Vec<CellStats>, NumericalError> {
     let key = cell.key();
     let names = &metric_names(cell);
     let goals = cell.environment.decl().goal_names.len();
-    ranges.par_iter().map(|runs| Job { cell, seed, key, runs: runs.clone(), names, goals, on_run_done }.run()).collect()
+    ranges
+        .par_iter()
+        .map(|runs| Job { cell, seed, key, runs: runs.clone(), names, goals, on_run_done, on_agent }.run())
+        .collect()
 }
 
 /// Merges chunk statistics in the order given (always the chunk order, so
@@ -226,6 +279,8 @@ pub(crate) struct Job<'a> {
     /// The task's number of goals, from its declaration (as `names`).
     goals: usize,
     on_run_done: &'a (dyn Fn(u64) + Sync),
+    /// Handed each finished run's agent ([`run_chunks_observed`]).
+    on_agent: Option<RunObserver<'a>>,
 }
 
 impl Job<'_> {
@@ -278,6 +333,9 @@ impl Job<'_> {
                 return Err(NumericalError { runs: run..run + 1, what: "rewards or statistics over runs" });
             }
             record_states(&learner, &mut stats);
+            if let Some(on_agent) = self.on_agent {
+                on_agent(run, &learner.agent);
+            }
             (self.on_run_done)(run);
         }
         Ok(stats)
