@@ -58,8 +58,9 @@ use crate::output::parts::{
     self, AssembleError, CRATE_VERSION, Part, PartStore, PartsConfig, PartsError, WorkItem, assemble, chunk_count,
     config_hash, plan,
 };
+use crate::output::q_tables::{self, RunTables, ShardTables, TableStore, TablesConfig, TablesError};
 use crate::output::{OutputError, write_results};
-use rec_lambda::experiment::{NumericalError, fold, run_chunks};
+use rec_lambda::experiment::{NumericalError, fold, run_chunks, run_chunks_observed};
 
 /// Which part of the work one invocation does: shard `index` of `count`.
 ///
@@ -134,12 +135,17 @@ pub struct RunOptions {
     /// Discard parts of another configuration, sharding or version found in
     /// `out` instead of refusing to run.
     pub force: bool,
+    /// Also save every run's learned Q table and greedy policy, one file per
+    /// cell in `out/q/` and `out/policy/` (see [`crate::output::q_tables`]).
+    /// Nothing else changes: not the result files, not the configuration
+    /// hash, not a random draw.
+    pub save_q: bool,
 }
 
 impl RunOptions {
     /// All the work into `out`, on every core, refusing foreign parts.
     pub fn new(out: impl Into<PathBuf>) -> Self {
-        Self { out: out.into(), threads: None, shard: None, force: false }
+        Self { out: out.into(), threads: None, shard: None, force: false, save_q: false }
     }
 
     /// On `threads` worker threads.
@@ -157,6 +163,12 @@ impl RunOptions {
     /// Discard foreign parts (see [`RunOptions::force`]).
     pub fn force(mut self, force: bool) -> Self {
         self.force = force;
+        self
+    }
+
+    /// Save the learned Q tables and greedy policies (see [`RunOptions::save_q`]).
+    pub fn save_q(mut self, save_q: bool) -> Self {
+        self.save_q = save_q;
         self
     }
 }
@@ -202,6 +214,10 @@ pub struct RunReport {
     /// Whether the result files were written (not by a shard, which leaves
     /// only its parts, for [`merge`]).
     pub results_written: bool,
+    /// With [`RunOptions::save_q`]: items read back from `parts/` whose
+    /// tables an earlier invocation had not saved, so were computed again
+    /// (the same runs, so the same tables; not counted in `timing`).
+    pub tables_recomputed: usize,
 }
 
 /// What a [`merge`] did.
@@ -213,6 +229,9 @@ pub struct MergeReport {
     pub inputs: usize,
     /// What `timing.json` holds.
     pub timing: Timing,
+    /// Whether the shards had saved Q tables and policies, now joined in
+    /// `out/q/` and `out/policy/`.
+    pub tables_merged: bool,
 }
 
 /// Why [`run`] or [`merge`] failed. Nothing already saved is lost: finished
@@ -282,6 +301,9 @@ pub enum DriverError {
     /// The parts do not add up to results.
     #[error(transparent)]
     Assemble(#[from] AssembleError),
+    /// A problem with saved Q tables or policies.
+    #[error(transparent)]
+    Tables(#[from] TablesError),
     /// A file could not be read.
     #[error("cannot read {path}")]
     Read {
@@ -391,6 +413,14 @@ pub fn run(experiment: &Experiment, options: &RunOptions, progress: &dyn Progres
     let _lock = DirLock::exclusive(out)?;
     let shards = options.shard.map_or(1, |s| s.count);
     let store = PartStore::open(out, experiment, shards, options.force)?;
+    // Saved tables always belong to the parts beside them: another
+    // configuration's (left by --force) go, asked for tables or not.
+    let tables = if options.save_q {
+        Some(TableStore::open(out, experiment, shards)?)
+    } else {
+        q_tables::clear_stale(out, &TablesConfig::new(experiment, shards))?;
+        None
+    };
     let items: Vec<WorkItem> = plan(experiment, shards)
         .into_iter()
         .filter(|item| options.shard.is_none_or(|s| item.shard == s.index))
@@ -401,11 +431,14 @@ pub fn run(experiment: &Experiment, options: &RunOptions, progress: &dyn Progres
         .map_err(|source| DriverError::ThreadPool { threads, source })?;
     progress.start(items.len(), items.iter().map(|i| i.runs(experiment.runs).count() as u64).sum());
     let start = Instant::now();
-    let finished: Result<Vec<(Part, bool)>, DriverError> =
-        pool.install(|| items.par_iter().map(|item| finish_item(experiment, &store, item, progress)).collect());
+    let finished: Result<Vec<Finished>, DriverError> = pool.install(|| {
+        items.par_iter().map(|item| finish_item(experiment, &store, tables.as_ref(), item, progress)).collect()
+    });
     progress.finish();
     let wall_time_seconds = start.elapsed().as_secs_f64();
-    let (parts, fresh): (Vec<Part>, Vec<bool>) = finished?.into_iter().unzip();
+    let finished = finished?;
+    let tables_recomputed = finished.iter().filter(|f| f.tables_recomputed).count();
+    let (parts, fresh): (Vec<Part>, Vec<bool>) = finished.into_iter().map(|f| (f.part, f.fresh)).unzip();
     let agent_steps =
         parts.iter().zip(&fresh).filter(|(_, f)| **f).flat_map(|(p, _)| &p.stats).map(|s| s.agent_steps).sum();
     let timing = Timing::new(experiment, &parts, &fresh, threads, wall_time_seconds, agent_steps);
@@ -415,32 +448,72 @@ pub fn run(experiment: &Experiment, options: &RunOptions, progress: &dyn Progres
         let stats = assemble(experiment, shards, &parts)?;
         write_result_files(out, experiment, &stats, &timing)?;
     }
-    Ok(RunReport { items: items.len(), resumed, timing, results_written })
+    Ok(RunReport { items: items.len(), resumed, timing, results_written, tables_recomputed })
+}
+
+/// A work item done by [`finish_item`].
+struct Finished {
+    part: Part,
+    /// Computed now, not read back.
+    fresh: bool,
+    /// Read back, but its tables computed now.
+    tables_recomputed: bool,
 }
 
 /// The part of `item`: read back if an earlier invocation finished it
-/// (`false`), else computed and saved at once (`true`).
+/// (`fresh: false`), else computed and saved at once (`fresh: true`). With
+/// `tables`, the item's Q tables and policies are saved before its part; a
+/// part read back without them has its runs computed again for them.
 fn finish_item(
     experiment: &Experiment,
     store: &PartStore,
+    tables: Option<&TableStore>,
     item: &WorkItem,
     progress: &dyn Progress,
-) -> Result<(Part, bool), DriverError> {
-    if let Some(part) = store.load(item)? {
-        progress.runs_done(item.runs(experiment.runs).count() as u64);
-        progress.item_done(item, true);
-        return Ok((part, false));
-    }
+) -> Result<Finished, DriverError> {
     let cell = &experiment.cells[item.cell];
     let numerical = |source| {
         let settings: Vec<String> =
             experiment.columns.iter().zip(&cell.labels).map(|(c, v)| format!("{c} = {v}")).collect();
         DriverError::Numerical { cell: settings.join(", "), source }
     };
-    let started = Instant::now();
-    let chunks =
-        run_chunks(&cell.spec, experiment.seed, experiment.runs, item.chunks.clone(), &|_| progress.runs_done(1))
+    if let Some(part) = store.load(item)? {
+        progress.runs_done(item.runs(experiment.runs).count() as u64);
+        let mut tables_recomputed = false;
+        if let Some(tables) = tables.filter(|t| !t.has(item)) {
+            let collected = RunTables::new(item.runs(experiment.runs));
+            run_chunks_observed(
+                &cell.spec,
+                experiment.seed,
+                experiment.runs,
+                item.chunks.clone(),
+                &|_| {},
+                &|run, agent| collected.observe(run, agent),
+            )
             .map_err(numerical)?;
+            tables.save(item, &collected)?;
+            tables_recomputed = true;
+        }
+        progress.item_done(item, true);
+        return Ok(Finished { part, fresh: false, tables_recomputed });
+    }
+    let started = Instant::now();
+    let on_run_done = |_| progress.runs_done(1);
+    let (spec, seed, runs) = (&cell.spec, experiment.seed, experiment.runs);
+    let chunks = match tables {
+        None => run_chunks(spec, seed, runs, item.chunks.clone(), &on_run_done),
+        Some(tables) => {
+            let collected = RunTables::new(item.runs(runs));
+            let chunks = run_chunks_observed(spec, seed, runs, item.chunks.clone(), &on_run_done, &|run, agent| {
+                collected.observe(run, agent)
+            });
+            if chunks.is_ok() {
+                tables.save(item, &collected)?;
+            }
+            chunks
+        }
+    }
+    .map_err(numerical)?;
     // A whole cell keeps its merged total; a block of a split cell keeps its
     // chunks, so that `merge` can repeat the single-machine sums.
     let stats = if item.chunks == (0..chunk_count(experiment.runs)) {
@@ -452,7 +525,7 @@ fn finish_item(
         Part { config_hash: store.config_hash(), item: item.clone(), stats, seconds: started.elapsed().as_secs_f64() };
     store.save(&part)?;
     progress.item_done(item, false);
-    Ok((part, true))
+    Ok(Finished { part, fresh: true, tables_recomputed: false })
 }
 
 /// Combines the output directories of all the shards of one experiment
@@ -466,6 +539,7 @@ fn finish_item(
 pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, DriverError> {
     let mut first: Option<(&PathBuf, PartsConfig)> = None;
     let mut all = Vec::new();
+    let mut shard_tables = Vec::new();
     for dir in inputs {
         let (config, mut found) = {
             let _reading = DirLock::shared(dir)?;
@@ -492,6 +566,7 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, DriverError>
         } else {
             first = Some((dir, config));
         }
+        shard_tables.push(ShardTables { dir: dir.clone(), items: found.iter().map(|p| p.item.clone()).collect() });
         all.append(&mut found);
     }
     let (first_dir, config) = first.ok_or(DriverError::NoInputs)?;
@@ -501,13 +576,15 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, DriverError>
         return Err(DriverError::Rehashed { dir: first_dir.clone() });
     }
     let stats = assemble(&experiment, config.shards, &all)?;
+    let tables = q_tables::gather(&experiment, config.shards, &shard_tables)?;
     let _lock = DirLock::exclusive(out)?;
+    let tables_merged = tables.write(out)?;
     // Nothing is computed by a merge: every part was computed by a shard.
     let seconds = all.iter().map(|p| p.seconds).sum();
     let agent_steps = stats.iter().map(|s| s.agent_steps).sum();
     let timing = Timing::new(&experiment, &all, &vec![false; all.len()], 0, seconds, agent_steps);
     write_result_files(out, &experiment, &stats, &timing)?;
-    Ok(MergeReport { experiment, inputs: inputs.len(), timing })
+    Ok(MergeReport { experiment, inputs: inputs.len(), timing, tables_merged })
 }
 
 /// The result files and `timing.json`.
