@@ -39,6 +39,10 @@ pub struct RunArgs {
     /// Discard results of a different configuration found in the output directory.
     #[arg(long)]
     force: bool,
+    /// Also save every run's learned Q table and greedy policy: OUT/q/cell-NNNNN.csv (run,state,action,q) and
+    /// OUT/policy/cell-NNNNN.csv (run,state,action), read by `rec-lambda trace --from OUT`. Changes no other file.
+    #[arg(long)]
+    save_q: bool,
 }
 
 /// How `execute` treats existing results and which work it does.
@@ -74,7 +78,9 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let experiment = load(&args.file, args.runs, args.seed, &args.overrides)?;
     let threads = thread_count(args.threads)?;
     let out = args.out.clone().unwrap_or_else(|| Path::new("results").join(&experiment.name));
-    execute(&experiment, &out, threads, Options { shard: args.shard, force: args.force })?;
+    let mut options = RunOptions::new(&out).threads(threads).force(args.force).save_q(args.save_q);
+    options.shard = args.shard;
+    execute_options(&experiment, &options)?;
     Ok(())
 }
 
@@ -92,8 +98,25 @@ pub fn thread_count(threads: Option<usize>) -> Result<usize> {
 pub fn execute(experiment: &Experiment, out: &Path, threads: usize, options: Options) -> Result<RunReport> {
     let mut run_options = RunOptions::new(out).threads(threads).force(options.force);
     run_options.shard = options.shard;
-    let report = driver::run(experiment, &run_options, &Bar::new())?;
+    execute_options(experiment, &run_options)
+}
+
+/// Runs `experiment` as `options` say ([`driver::run`]) with a progress bar,
+/// and prints a summary line (and, with `save_q`, where the tables went).
+pub fn execute_options(experiment: &Experiment, options: &RunOptions) -> Result<RunReport> {
+    let out = options.out.as_path();
+    let report = driver::run(experiment, options, &Bar::new())?;
     let timing = &report.timing;
+    let tables = || {
+        if report.tables_recomputed > 0 {
+            println!(
+                "Q tables of {} work items read back from parts/ were not saved by the run that computed them: \
+                 recomputed",
+                report.tables_recomputed
+            );
+        }
+        println!("Q tables and greedy policies: {} and {}", out.join("q").display(), out.join("policy").display());
+    };
     if let Some(shard) = options.shard {
         println!(
             "{} shard {shard}: {} work items ({} already done), {} agent steps in {:.2} s -> {}; \
@@ -105,6 +128,9 @@ pub fn execute(experiment: &Experiment, out: &Path, threads: usize, options: Opt
             timing.wall_time_seconds,
             out.display()
         );
+        if options.save_q {
+            tables();
+        }
         return Ok(report);
     }
     println!(
@@ -119,6 +145,9 @@ pub fn execute(experiment: &Experiment, out: &Path, threads: usize, options: Opt
         if report.resumed > 0 { format!(", {} cells resumed", report.resumed) } else { String::new() },
         out.display()
     );
+    if options.save_q {
+        tables();
+    }
     Ok(report)
 }
 

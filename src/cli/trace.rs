@@ -1,15 +1,18 @@
-//! `rec-lambda trace`: a mountain car's trajectory, step by step, as CSV.
+//! `rec-lambda trace`: a mountain car's trajectory, step by step, as CSV,
+//! under given actions, a policy file, or the greedy policy a run saved
+//! (`--from OUT --cell N`, on the run's own task and grid).
 
 use std::collections::HashMap;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 
 use rec_lambda::env::{
-    ContinuousEnvironment, GridEncoder, MOUNTAIN_CAR_BINS, MountainCar, StateEncoder, TwoGoalMountainCar,
+    ContinuousEnvironment, GridEncoder, MountainCar, StateEncoder, TwoGoalMountainCar, TwoGoalSettings,
 };
 use rec_lambda::run::run_rng;
+use rec_lambda_sweep::output::q_tables::{POLICY_DIR, TablesConfig, cell_file_name};
 
 /// The tasks a trajectory can be traced on.
 #[derive(Clone, Copy, ValueEnum)]
@@ -22,20 +25,41 @@ enum Task {
 
 #[derive(Args)]
 pub struct TraceArgs {
-    /// The task.
-    #[arg(long = "env", value_enum)]
-    task: Task,
+    /// The task (or --from a run's output directory).
+    #[arg(long = "env", value_enum, required_unless_present = "from", conflicts_with = "from")]
+    task: Option<Task>,
+    /// Follow the greedy policy a run saved with `run --save-q`: the task, its settings, its grid and its step
+    /// limit are those of the run's cell (--cell), read from DIR/manifest.json; the policy is DIR/policy/cell-NNNNN.csv.
+    #[arg(long, value_name = "DIR", requires = "cell")]
+    from: Option<PathBuf>,
+    /// With --from: the cell, its index in DIR/manifest.json's cells (from 0).
+    #[arg(long, requires = "from")]
+    cell: Option<usize>,
+    /// The run whose policy to follow, with --from or a --policy file with a run column [default: 0].
+    #[arg(long)]
+    run: Option<u64>,
     /// Start state as position,velocity [default: the task's own start: random for
-    /// mountain-car (drawn from --seed), (−0.5, 0) for two goals].
+    /// mountain-car (drawn from --seed), the settings' start for two goals].
     #[arg(long, value_delimiter = ',', num_args = 1, allow_hyphen_values = true, value_name = "X,V")]
     start: Option<Vec<f64>>,
     /// Actions to take, e.g. 2,2,0,1. The trace ends when they run out or at a terminal state.
-    #[arg(long, value_delimiter = ',', conflicts_with = "policy", required_unless_present = "policy")]
+    #[arg(long, value_delimiter = ',', conflicts_with_all = ["policy", "from"], required_unless_present_any = ["policy", "from"])]
     actions: Option<Vec<usize>>,
-    /// A tabular policy: CSV with columns state,action over the 20 × 20 position × velocity grid.
-    #[arg(long)]
+    /// A tabular policy: CSV with columns state,action (or run,state,action, as `run --save-q` writes, with
+    /// --run) over the --bins position × velocity grid.
+    #[arg(long, conflicts_with = "from")]
     policy: Option<PathBuf>,
-    /// Step limit [default: the task's episode limit: 200 or 1000].
+    /// With --env: the grid's bins of position and velocity, as environment.bins.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        num_args = 1,
+        value_name = "P,V",
+        default_value = "20,20",
+        conflicts_with = "from"
+    )]
+    bins: Vec<usize>,
+    /// Step limit [default: the task's episode limit: 200 or 1000, or the run's run.max_episode_steps].
     #[arg(long)]
     max_steps: Option<u64>,
     /// Seed of the generator (only the classic car's random start draws from it).
@@ -43,27 +67,160 @@ pub struct TraceArgs {
     seed: u64,
 }
 
+/// Where the actions come from, once the task is known.
+struct Plan {
+    /// The grid's bins.
+    bins: Vec<usize>,
+    /// The step limit when --max-steps is not given.
+    default_limit: u64,
+    /// A policy file and the run to follow in it (`None`: a file without runs).
+    policy: Option<(PathBuf, Option<u64>)>,
+}
+
 /// Prints the trajectory: one row for the start (`t = 0`), then one per step
 /// with the state after it, the action taken, the reward and whether the
 /// new state is terminal.
 pub fn trace(args: &TraceArgs) -> Result<()> {
-    match args.task {
-        Task::MountainCar => trace_task(MountainCar::new(), MountainCar::DEFAULT_MAX_STEPS, args),
+    if let Some(dir) = &args.from {
+        let cell = args.cell.expect("clap requires --cell with --from");
+        let (car, plan) = from_run(dir, cell, args.run.unwrap_or(0))?;
+        return match car {
+            Car::Classic(car) => trace_task(car, &plan, args),
+            Car::TwoGoal(car) => trace_task(car, &plan, args),
+        };
+    }
+    let policy = args.policy.clone().map(|path| (path, args.run));
+    if args.run.is_some() && policy.is_none() {
+        bail!("--run: give --from DIR or a --policy file with a run column");
+    }
+    let plan = |default_limit| Plan { bins: args.bins.clone(), default_limit, policy: policy.clone() };
+    match args.task.expect("clap requires --env without --from") {
+        Task::MountainCar => trace_task(MountainCar::new(), &plan(MountainCar::DEFAULT_MAX_STEPS), args),
         Task::TwoGoalMountainCar => {
-            trace_task(TwoGoalMountainCar::default(), TwoGoalMountainCar::DEFAULT_MAX_STEPS, args)
+            trace_task(TwoGoalMountainCar::default(), &plan(TwoGoalMountainCar::DEFAULT_MAX_STEPS), args)
         }
     }
 }
 
-fn trace_task<E: ContinuousEnvironment>(mut env: E, default_limit: u64, args: &TraceArgs) -> Result<()> {
+/// A mountain car built from a run's settings.
+enum Car {
+    Classic(MountainCar),
+    TwoGoal(TwoGoalMountainCar),
+}
+
+/// The task, grid, step limit and policy file of run `run` of cell `cell` of
+/// the output directory `dir`, from its `manifest.json` and `policy/`.
+fn from_run(dir: &Path, cell: usize, run: u64) -> Result<(Car, Plan)> {
+    if !dir.is_dir() {
+        bail!("--from {}: no such directory", dir.display());
+    }
+    let manifest_path = dir.join("manifest.json");
+    let text = match std::fs::read_to_string(&manifest_path) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => bail!(
+            "--from {}: it has no manifest.json, so it is not the output of a finished rec-lambda run (a shard's \
+             directory has none: merge the shards first)",
+            dir.display()
+        ),
+        Err(e) => return Err(e).with_context(|| format!("cannot read {}", manifest_path.display())),
+    };
+    let manifest: Manifest = serde_json::from_str(&text)
+        .with_context(|| format!("{} is damaged or not a rec-lambda manifest", manifest_path.display()))?;
+    let Some(entry) = manifest.cells.get(cell) else {
+        bail!(
+            "--cell {cell}: {} has {} cells, 0..{}",
+            manifest_path.display(),
+            manifest.cells.len(),
+            manifest.cells.len().saturating_sub(1)
+        );
+    };
+    let environment = &entry.spec.environment;
+    let kind = environment.get("kind").and_then(|k| k.as_str()).unwrap_or("a custom task");
+    let damaged = || format!("{}: cell {cell}'s environment", manifest_path.display());
+    let bins = || -> Result<Vec<usize>> {
+        serde_json::from_value(environment.get("bins").cloned().unwrap_or_default()).with_context(damaged)
+    };
+    let (car, bins) = match kind {
+        "mountain-car" => (Car::Classic(MountainCar::new()), bins()?),
+        "two-goal-mountain-car" => {
+            let settings: TwoGoalSettings =
+                serde_json::from_value(environment.get("settings").cloned().unwrap_or_default())
+                    .with_context(damaged)?;
+            (Car::TwoGoal(TwoGoalMountainCar::new(settings).with_context(damaged)?), bins()?)
+        }
+        other => bail!(
+            "--cell {cell}: the cell's environment.kind is {other}: trace follows the mountain cars only \
+             (mountain-car, two-goal-mountain-car)"
+        ),
+    };
+    let default_limit = entry
+        .spec
+        .horizon
+        .get("episodes")
+        .and_then(|e| e.get("max_steps"))
+        .and_then(serde_json::Value::as_u64)
+        .with_context(damaged)?;
+    if run >= manifest.runs {
+        bail!("--run {run}: the cell has {} runs, 0..{}", manifest.runs, manifest.runs - 1);
+    }
+    let policies = dir.join(POLICY_DIR);
+    let saved = TablesConfig::read(&policies)?;
+    let Some(saved) = saved else {
+        bail!(
+            "{} has no saved policies ({}): it was run without --save-q; run the same command again with \
+             --save-q (finished cells are read back, only their tables computed)",
+            dir.display(),
+            policies.display()
+        );
+    };
+    if saved.config_hash != manifest.config_hash {
+        bail!(
+            "{} belongs to another configuration ({}) than {} ({}): run again with --save-q",
+            policies.display(),
+            saved.config_hash,
+            manifest_path.display(),
+            manifest.config_hash
+        );
+    }
+    let file = policies.join(cell_file_name(cell));
+    if !file.is_file() {
+        bail!(
+            "{} is missing: cell {cell} was computed by a run without --save-q; run again with --save-q",
+            file.display()
+        );
+    }
+    Ok((car, Plan { bins, default_limit, policy: Some((file, Some(run))) }))
+}
+
+/// What `trace --from` reads of a `manifest.json`.
+#[derive(serde::Deserialize)]
+struct Manifest {
+    config_hash: String,
+    runs: u64,
+    cells: Vec<ManifestCell>,
+}
+
+#[derive(serde::Deserialize)]
+struct ManifestCell {
+    spec: ManifestSpec,
+}
+
+#[derive(serde::Deserialize)]
+struct ManifestSpec {
+    environment: serde_json::Value,
+    horizon: serde_json::Value,
+}
+
+fn trace_task<E: ContinuousEnvironment>(mut env: E, plan: &Plan, args: &TraceArgs) -> Result<()> {
     let mut rng = run_rng(args.seed, 0, 0);
     env.reset(&mut rng);
     if let Some(start) = &args.start {
         env.set_state(start).context("--start")?;
     }
-    let encoder = GridEncoder::for_environment(&env, &MOUNTAIN_CAR_BINS)?;
-    let policy = args.policy.as_ref().map(|path| read_policy(path, &encoder, env.num_actions())).transpose()?;
-    let limit = args.max_steps.unwrap_or(default_limit);
+    let encoder = GridEncoder::for_environment(&env, &plan.bins).context("--bins")?;
+    let policy =
+        plan.policy.as_ref().map(|(path, run)| read_policy(path, *run, &encoder, env.num_actions())).transpose()?;
+    let limit = args.max_steps.unwrap_or(plan.default_limit);
     if let Some((t, &a)) = args.actions.iter().flatten().enumerate().find(|&(_, &a)| a >= env.num_actions()) {
         bail!("--actions: action {a} at step {} does not exist: use 0..{}", t + 1, env.num_actions() - 1);
     }
@@ -80,7 +237,7 @@ fn trace_task<E: ContinuousEnvironment>(mut env: E, default_limit: u64, args: &T
                 None => break,
             },
             (None, Some(policy)) => policy[&encoder.encode(env.observation())],
-            (None, None) => unreachable!("clap requires --actions or --policy"),
+            (None, None) => unreachable!("clap requires --actions, --policy or --from"),
         };
         let outcome = env.step(action, &mut rng);
         let state = observation(&env);
@@ -98,34 +255,65 @@ fn trace_task<E: ContinuousEnvironment>(mut env: E, default_limit: u64, args: &T
     Ok(())
 }
 
-/// Reads `state,action` rows; every grid state must have exactly one action.
-fn read_policy(path: &PathBuf, encoder: &GridEncoder, actions: usize) -> Result<HashMap<usize, usize>> {
+/// Reads `state,action` rows, or the rows of run `run` (0 if `None`) of a
+/// file with a `run` column; every grid state must have exactly one action.
+fn read_policy(path: &Path, run: Option<u64>, encoder: &GridEncoder, actions: usize) -> Result<HashMap<usize, usize>> {
     #[derive(serde::Deserialize)]
     struct Row {
+        #[serde(default)]
+        run: Option<u64>,
         state: usize,
         action: usize,
     }
     let file = std::fs::File::open(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let mut reader = csv::Reader::from_reader(std::io::BufReader::new(file));
+    let has_runs =
+        reader.headers().with_context(|| format!("cannot read {}", path.display()))?.iter().any(|h| h == "run");
+    if run.is_some() && !has_runs {
+        bail!("--run: {} has no run column (columns state,action: one policy)", path.display());
+    }
+    let wanted = run.unwrap_or(0);
     let mut policy = HashMap::new();
-    for (line, row) in csv::Reader::from_reader(file).deserialize().enumerate() {
+    for (line, row) in reader.deserialize().enumerate() {
         let row: Row = row.with_context(|| format!("{}: row {}", path.display(), line + 1))?;
+        if row.run.is_some_and(|r| r != wanted) {
+            continue;
+        }
         if row.state >= encoder.num_states() || row.action >= actions {
             bail!(
-                "{}: row {}: state {} action {}: states are 0..{}, actions 0..{}",
+                "{}: row {}: state {} action {}: states are 0..{} (a grid of {} bins), actions 0..{}",
                 path.display(),
                 line + 1,
                 row.state,
                 row.action,
                 encoder.num_states() - 1,
+                bins_text(encoder),
                 actions - 1
             );
         }
         if policy.insert(row.state, row.action).is_some() {
-            bail!("{}: state {} is listed twice", path.display(), row.state);
+            bail!("{}: state {} is listed twice{}", path.display(), row.state, of_run(has_runs, wanted));
         }
     }
+    if policy.is_empty() && has_runs {
+        bail!("{}: no rows of run {wanted}", path.display());
+    }
     if let Some(missing) = (0..encoder.num_states()).find(|s| !policy.contains_key(s)) {
-        bail!("{}: state {missing} has no action; a policy needs all {} states", path.display(), encoder.num_states());
+        bail!(
+            "{}: state {missing} has no action{}; a policy needs all {} states",
+            path.display(),
+            of_run(has_runs, wanted),
+            encoder.num_states()
+        );
     }
     Ok(policy)
+}
+
+fn of_run(has_runs: bool, run: u64) -> String {
+    if has_runs { format!(" in run {run}") } else { String::new() }
+}
+
+/// `20 × 20`: the grid's bins per dimension.
+fn bins_text(encoder: &GridEncoder) -> String {
+    encoder.bins().iter().map(usize::to_string).collect::<Vec<_>>().join(" × ")
 }

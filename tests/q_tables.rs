@@ -1,0 +1,395 @@
+//! Saved Q tables and greedy policies (`run --save-q`): what they hold, that
+//! they change nothing else, that resume and shards give the same files, and
+//! `trace --from` following them on the run's own grid.
+
+mod common;
+use common::rec_lambda;
+
+use std::collections::HashMap;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use predicates::prelude::*;
+use tempfile::TempDir;
+
+use rec_lambda::control::ExplorationControl;
+use rec_lambda::env::{
+    CrawlingRobot, Environment, GridEncoder, StateEncoder, Tabular, TwoGoalMountainCar, TwoGoalSettings,
+};
+use rec_lambda::experiment::{CellSpec, EnvironmentSpec, Horizon, LearnerVisitor, with_learner};
+use rec_lambda::policy::Policy;
+use rec_lambda::run::{Learner, run_rng};
+use rec_lambda_sweep::config::Experiment;
+use rec_lambda_sweep::driver::{self, DriverError, NoProgress, RunOptions, Shard};
+use rec_lambda_sweep::output::q_tables::TablesError;
+
+/// A two-goal car on a 7 × 5 grid (not the default 20 × 20), with optimistic
+/// values, a step limit of 300, two cells; 20 runs are three chunks.
+const CAR: &str = r#"
+name = "car"
+environment = { kind = "two-goal-mountain-car", bins = [7, 5], left_goal_reward = 30.0 }
+agent = { alpha = 0.2, gamma = 1.0, lambda = [0.0, 0.9], q_init = 1.0 }
+exploration = { policy = "egreedy", control = "fixed", value = 0.1 }
+run = { runs = 20, episodes = 6, max_episode_steps = 300 }
+"#;
+
+const CRAWLER: &str = r#"
+name = "crawl"
+environment.kind = "crawler"
+agent = { alpha = 1.0, gamma = 0.95, lambda = 0.9 }
+exploration = { policy = ["egreedy", "vdbe-softmax"], control = "rec-local" }
+run = { runs = 10, steps = 400 }
+"#;
+
+fn experiment(text: &str) -> Experiment {
+    Experiment::from_toml(text, &[]).unwrap()
+}
+
+fn run(experiment: &Experiment, out: &Path, save_q: bool, shard: Option<Shard>) -> driver::RunReport {
+    let mut options = RunOptions::new(out).threads(2).save_q(save_q);
+    options.shard = shard;
+    driver::run(experiment, &options, &NoProgress).unwrap()
+}
+
+/// `(run, state, action) -> q` of a Q file, checking its header and order.
+fn read_q(path: &Path) -> Vec<(u64, usize, usize, f64)> {
+    let text = fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("run,state,action,q"));
+    lines
+        .map(|line| {
+            let f: Vec<&str> = line.split(',').collect();
+            (f[0].parse().unwrap(), f[1].parse().unwrap(), f[2].parse().unwrap(), f[3].parse().unwrap())
+        })
+        .collect()
+}
+
+fn read_policy(path: &Path) -> Vec<(u64, usize, usize)> {
+    let text = fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("run,state,action"));
+    lines
+        .map(|line| {
+            let f: Vec<&str> = line.split(',').collect();
+            (f[0].parse().unwrap(), f[1].parse().unwrap(), f[2].parse().unwrap())
+        })
+        .collect()
+}
+
+fn cell_file(out: &Path, dir: &str, cell: usize) -> PathBuf {
+    out.join(dir).join(format!("cell-{cell:05}.csv"))
+}
+
+/// Runs one run of `cell` directly, as the core's run loop does, and returns
+/// the agent's table.
+struct Direct<'a, E> {
+    cell: &'a CellSpec,
+    env: E,
+    seed: u64,
+    run: u64,
+}
+
+impl<E: Environment> LearnerVisitor for Direct<'_, E> {
+    type Output = Vec<f64>;
+    fn visit<P: Policy + Clone + Send + Sync, C: ExplorationControl + Clone + Send + Sync>(
+        mut self,
+        mut learner: Learner<P, C>,
+    ) -> Vec<f64> {
+        let mut rng = run_rng(self.seed, self.cell.key(), self.run);
+        match self.cell.horizon {
+            Horizon::Steps { steps } => learner.run_continuing(&mut self.env, steps, &mut rng, |_, _| {}).unwrap(),
+            Horizon::Episodes { episodes, max_steps } => {
+                for _ in 0..episodes {
+                    learner.run_episode(&mut self.env, max_steps, &mut rng).unwrap();
+                }
+            }
+        }
+        learner.agent.table().to_vec()
+    }
+}
+
+fn direct_table(cell: &CellSpec, seed: u64, run: u64) -> Vec<f64> {
+    fn go<E: Environment>(cell: &CellSpec, env: E, seed: u64, run: u64) -> Vec<f64> {
+        let (states, actions) = (env.num_states(), env.num_actions());
+        with_learner(&cell.learner(), states, actions, Direct { cell, env, seed, run }).unwrap()
+    }
+    match &cell.environment {
+        EnvironmentSpec::Crawler { reward_noise_sd } => go(cell, CrawlingRobot::new(*reward_noise_sd), seed, run),
+        EnvironmentSpec::TwoGoalMountainCar { bins, settings } => {
+            let car = TwoGoalMountainCar::new(settings.clone()).unwrap();
+            go(cell, Tabular::grid(car, bins).unwrap(), seed, run)
+        }
+        other => panic!("not used here: {other:?}"),
+    }
+}
+
+#[test]
+fn the_saved_q_of_a_run_is_the_table_that_run_learned_bit_for_bit() {
+    for text in [CAR, CRAWLER] {
+        let experiment = experiment(text);
+        let out = TempDir::new().unwrap();
+        run(&experiment, out.path(), true, None);
+        for (c, cell) in experiment.cells.iter().enumerate() {
+            let rows = read_q(&cell_file(out.path(), "q", c));
+            let pairs = rows.len() / experiment.runs as usize;
+            assert_eq!(rows.len(), pairs * experiment.runs as usize);
+            for run in [0, 7, experiment.runs - 1] {
+                let direct = direct_table(&cell.spec, experiment.seed, run);
+                assert_eq!(direct.len(), pairs, "{}: one row per state and action", experiment.name);
+                let saved: Vec<&(u64, usize, usize, f64)> = rows.iter().filter(|r| r.0 == run).collect();
+                assert_eq!(saved.len(), pairs);
+                for (i, (&(_, state, action, q), want)) in saved.iter().copied().zip(&direct).enumerate() {
+                    let actions = direct.len() / (saved.last().unwrap().1 + 1);
+                    assert_eq!((state, action), (i / actions, i % actions), "rows in state, action order");
+                    assert_eq!(
+                        q.to_bits(),
+                        want.to_bits(),
+                        "{} cell {c} run {run} Q({state},{action})",
+                        experiment.name
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_policy_file_is_the_lowest_argmax_of_the_saved_q() {
+    let experiment = experiment(CAR);
+    let out = TempDir::new().unwrap();
+    run(&experiment, out.path(), true, None);
+    let mut ties = 0;
+    for c in 0..experiment.cells.len() {
+        let q = read_q(&cell_file(out.path(), "q", c));
+        let policy = read_policy(&cell_file(out.path(), "policy", c));
+        assert_eq!(policy.len(), experiment.runs as usize * 35, "7 × 5 states per run");
+        let mut rows: HashMap<(u64, usize), Vec<f64>> = HashMap::new();
+        for (run, state, _, value) in q {
+            rows.entry((run, state)).or_default().push(value);
+        }
+        for (run, state, action) in policy {
+            let values = &rows[&(run, state)];
+            let best = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let first = values.iter().position(|&v| v == best).unwrap();
+            assert_eq!(action, first, "cell {c} run {run} state {state}: {values:?}");
+            ties += usize::from(values.iter().filter(|&&v| v == best).count() > 1);
+        }
+    }
+    assert!(ties > 0, "unvisited states (all q_init) exercise the tie rule");
+}
+
+#[test]
+fn save_q_changes_no_other_output_byte() {
+    let experiment = experiment(CAR);
+    let (plain, saving) = (TempDir::new().unwrap(), TempDir::new().unwrap());
+    run(&experiment, plain.path(), false, None);
+    run(&experiment, saving.path(), true, None);
+    for name in ["summary.csv", "curves.csv", "states.csv", "manifest.json", "parts/config.json"] {
+        let (a, b) = (fs::read(plain.path().join(name)).unwrap(), fs::read(saving.path().join(name)).unwrap());
+        assert!(a == b, "{name} differs with --save-q");
+    }
+    assert!(!plain.path().join("q").exists() && !plain.path().join("policy").exists());
+}
+
+fn assert_same_tables(a: &Path, b: &Path, cells: usize) {
+    for dir in ["q", "policy"] {
+        for c in 0..cells {
+            let (x, y) = (fs::read(cell_file(a, dir, c)).unwrap(), fs::read(cell_file(b, dir, c)).unwrap());
+            assert!(x == y, "{dir}/cell-{c:05}.csv differs between {} and {}", a.display(), b.display());
+        }
+        let (x, y) = (fs::read(a.join(dir).join("config.json")).unwrap(), fs::read(b.join(dir).join("config.json")));
+        assert_eq!(x, y.unwrap(), "{dir}/config.json");
+    }
+}
+
+#[test]
+fn resumed_runs_give_the_same_tables_and_fill_in_those_not_saved() {
+    let experiment = experiment(CAR);
+    let one = TempDir::new().unwrap();
+    run(&experiment, one.path(), true, None);
+
+    // Computed without --save-q, then asked for tables: read back, the tables recomputed.
+    let later = TempDir::new().unwrap();
+    run(&experiment, later.path(), false, None);
+    let report = run(&experiment, later.path(), true, None);
+    assert_eq!((report.resumed, report.tables_recomputed, report.timing.agent_steps), (2, 2, 0));
+    assert_same_tables(one.path(), later.path(), 2);
+
+    // Killed after one cell (its part and tables saved), resumed.
+    let killed = TempDir::new().unwrap();
+    run(&experiment, killed.path(), true, None);
+    let part = fs::read_dir(killed.path().join("parts"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.file_name().unwrap().to_string_lossy().starts_with("cell-00001"))
+        .unwrap();
+    fs::remove_file(part).unwrap();
+    for dir in ["q", "policy"] {
+        fs::remove_file(cell_file(killed.path(), dir, 1)).unwrap();
+    }
+    let report = run(&experiment, killed.path(), true, None);
+    assert_eq!((report.resumed, report.tables_recomputed), (1, 0));
+    assert_same_tables(one.path(), killed.path(), 2);
+
+    // A different configuration forced into the directory: the old tables go.
+    let other =
+        Experiment::from_toml(CAR, &[rec_lambda_sweep::config::Override::parse("run.seed=9").unwrap()]).unwrap();
+    let options = RunOptions::new(killed.path()).threads(2).force(true);
+    driver::run(&other, &options, &NoProgress).unwrap();
+    assert!(!killed.path().join("q").exists() && !killed.path().join("policy").exists());
+}
+
+#[test]
+fn shards_merged_give_the_same_tables_as_one_run() {
+    let experiment = experiment(CAR);
+    let one = TempDir::new().unwrap();
+    run(&experiment, one.path(), true, None);
+    // 2 cells: 2 shards deal out whole cells, 3 shards split each cell's 3 chunks.
+    for count in [2, 3] {
+        let root = TempDir::new().unwrap();
+        let dirs: Vec<PathBuf> = (1..=count).map(|i| root.path().join(i.to_string())).collect();
+        for (i, dir) in dirs.iter().enumerate() {
+            run(&experiment, dir, true, Shard::new(i + 1, count));
+        }
+        let merged = root.path().join("merged");
+        let report = driver::merge(&dirs, &merged).unwrap();
+        assert!(report.tables_merged);
+        assert_same_tables(one.path(), &merged, 2);
+        for name in ["summary.csv", "curves.csv", "states.csv", "manifest.json"] {
+            assert_eq!(fs::read(one.path().join(name)).unwrap(), fs::read(merged.join(name)).unwrap(), "{name}");
+        }
+        assert!(!merged.join("q.merging").exists());
+    }
+}
+
+#[test]
+fn a_merge_refuses_shards_of_which_only_some_saved_tables() {
+    let experiment = experiment(CAR);
+    let root = TempDir::new().unwrap();
+    let dirs: Vec<PathBuf> = (1..=2).map(|i| root.path().join(i.to_string())).collect();
+    run(&experiment, &dirs[0], true, Shard::new(1, 2));
+    run(&experiment, &dirs[1], false, Shard::new(2, 2));
+    let merged = root.path().join("merged");
+    let error = driver::merge(&dirs, &merged).unwrap_err();
+    assert!(matches!(&error, DriverError::Tables(TablesError::NotSaved { dir }) if *dir == dirs[1]), "{error:?}");
+    assert!(error.to_string().contains("without --save-q"), "{error}");
+    assert!(!merged.exists(), "nothing written");
+
+    // The shard's tables computed now (its part read back): the merge goes through.
+    let report = run(&experiment, &dirs[1], true, Shard::new(2, 2));
+    assert_eq!(report.tables_recomputed, 1);
+    fs::remove_file(dirs[0].join("policy").join("cell-00000.csv")).unwrap();
+    let error = driver::merge(&dirs, &merged).unwrap_err();
+    assert!(error.to_string().contains("cell-00000.csv is missing"), "{error}");
+    run(&experiment, &dirs[0], true, Shard::new(1, 2));
+    assert!(driver::merge(&dirs, &merged).unwrap().tables_merged);
+
+    // No shard saved tables: a merge without them, as before.
+    let (a, b) = (root.path().join("a"), root.path().join("b"));
+    run(&experiment, &a, false, Shard::new(1, 2));
+    run(&experiment, &b, false, Shard::new(2, 2));
+    let plain = root.path().join("plain");
+    assert!(!driver::merge(&[a, b], &plain).unwrap().tables_merged);
+    assert!(!plain.join("q").exists());
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let path = dir.join(name);
+    fs::write(&path, text).unwrap();
+    path
+}
+
+fn stdout(args: &[&str]) -> String {
+    String::from_utf8(rec_lambda().args(args).assert().success().get_output().stdout.clone()).unwrap()
+}
+
+fn fails(args: &[&str], needle: &str) {
+    rec_lambda()
+        .args(args)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains(needle))
+        .stdout(predicate::str::is_empty());
+}
+
+#[test]
+fn the_cli_saves_tables_and_trace_follows_them_on_the_runs_own_grid() {
+    let dir = TempDir::new().unwrap();
+    let file = write(dir.path(), "car.toml", CAR);
+    let (out, plain) = (dir.path().join("out"), dir.path().join("plain"));
+    let (file, out_s, plain_s) = (file.to_str().unwrap(), out.to_str().unwrap(), plain.to_str().unwrap());
+    rec_lambda()
+        .args(["run", file, "--out", out_s, "--save-q", "--threads", "2"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("Q tables and greedy policies"));
+    rec_lambda().args(["run", file, "--out", plain_s]).assert().success();
+    for name in ["summary.csv", "curves.csv", "states.csv", "manifest.json"] {
+        assert_eq!(fs::read(out.join(name)).unwrap(), fs::read(plain.join(name)).unwrap(), "{name}");
+    }
+
+    // Run 5 of cell 1, followed on the 7 × 5 grid with the cell's step limit (300).
+    let trace = stdout(&["trace", "--from", out_s, "--cell", "1", "--run", "5"]);
+    let policy: HashMap<usize, usize> = read_policy(&cell_file(&out, "policy", 1))
+        .into_iter()
+        .filter(|r| r.0 == 5)
+        .map(|(_, state, action)| (state, action))
+        .collect();
+    let settings = TwoGoalSettings { left_goal_reward: 30.0, ..TwoGoalSettings::default() };
+    let grid = GridEncoder::for_environment(&TwoGoalMountainCar::new(settings).unwrap(), &[7, 5]).unwrap();
+    assert_eq!(grid.num_states(), 35);
+    let rows: Vec<Vec<&str>> = trace.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows[0], ["0", "-0.5", "0", "", "", "false"]);
+    assert!(rows.len() <= 301, "the cell's own step limit");
+    let mut states = std::collections::HashSet::new();
+    for pair in rows.windows(2) {
+        let at: Vec<f64> = pair[0][1..3].iter().map(|x| x.parse().unwrap()).collect();
+        let state = grid.encode(&at);
+        states.insert(state);
+        assert_eq!(pair[1][3].parse::<usize>().unwrap(), policy[&state], "step {}", pair[1][0]);
+    }
+    assert!(states.len() > 1);
+    // The same file through --policy, with the grid given.
+    let via_file = stdout(&[
+        "trace",
+        "--env",
+        "two-goal-mountain-car",
+        "--bins",
+        "7,5",
+        "--max-steps",
+        "300",
+        "--policy",
+        cell_file(&out, "policy", 1).to_str().unwrap(),
+        "--run",
+        "5",
+    ]);
+    // The default two-goal car differs only in the left goal's reward: the same path.
+    let without_rewards = |text: &str| -> Vec<String> {
+        text.lines().map(|l| l.split(',').enumerate().filter(|&(i, _)| i != 4).map(|(_, f)| f).collect()).collect()
+    };
+    assert_eq!(without_rewards(&via_file), without_rewards(&trace));
+
+    // Bad input, named.
+    let missing = dir.path().join("nowhere");
+    fails(&["trace", "--from", missing.to_str().unwrap(), "--cell", "0"], "no such directory");
+    fails(&["trace", "--from", out_s, "--cell", "2"], "--cell 2: ");
+    fails(&["trace", "--from", out_s, "--cell", "2"], "has 2 cells, 0..1");
+    fails(&["trace", "--from", out_s, "--cell", "0", "--run", "20"], "--run 20: the cell has 20 runs, 0..19");
+    fails(&["trace", "--from", plain_s, "--cell", "0"], "run without --save-q");
+    fs::remove_file(cell_file(&out, "policy", 0)).unwrap();
+    fails(&["trace", "--from", out_s, "--cell", "0"], "cell-00000.csv is missing");
+    let shard = dir.path().join("shard");
+    rec_lambda().args(["run", file, "--out", shard.to_str().unwrap(), "--shard", "1/2", "--save-q"]).assert().success();
+    fails(&["trace", "--from", shard.to_str().unwrap(), "--cell", "0"], "no manifest.json");
+    fails(&["trace", "--from", out_s], "--cell");
+    fails(&["trace", "--env", "mountain-car", "--run", "1", "--actions", "1"], "--run");
+
+    let crawl_file = write(dir.path(), "crawl.toml", CRAWLER);
+    let crawl = dir.path().join("crawl");
+    rec_lambda()
+        .args(["run", crawl_file.to_str().unwrap(), "--out", crawl.to_str().unwrap(), "--save-q"])
+        .assert()
+        .success();
+    fails(&["trace", "--from", crawl.to_str().unwrap(), "--cell", "0"], "environment.kind is crawler");
+    fails(&["trace", "--from", crawl.to_str().unwrap(), "--cell", "0"], "mountain cars only");
+}
