@@ -1,9 +1,12 @@
-//! The library's error for a parameter outside its allowed range.
+//! The library's error for a parameter outside its allowed range, sizes of
+//! tables included. (A learner whose parts disagree is a
+//! [`LearnerError`](crate::run::LearnerError).)
 
 /// A parameter value outside the range its equation allows.
 ///
 /// `name` is the configuration key the value comes from (e.g. `lambda`), so a
-/// front end can point the user at the setting to fix.
+/// front end can point the user at the setting to fix. Constructors report
+/// impossible sizes with it too (`num_states`, `num_actions`).
 ///
 /// ```
 /// use rec_lambda::agent::QLambdaParams;
@@ -20,6 +23,31 @@ pub struct ParameterError {
     pub value: f64,
     /// The allowed range, in words.
     pub allowed: String,
+}
+
+use crate::agent::TraceList;
+
+/// Checks the size of a table of `states × actions`: at least one of each,
+/// at most [`TraceList::MAX_PAIRS`] pairs. Returns the number of pairs.
+pub(crate) fn check_table(states: usize, actions: usize) -> Result<usize, ParameterError> {
+    check_count("num_states", states)?;
+    check_count("num_actions", actions)?;
+    match states.checked_mul(actions) {
+        Some(pairs) if pairs <= TraceList::MAX_PAIRS => Ok(pairs),
+        _ => Err(ParameterError {
+            name: "num_states × num_actions",
+            value: states as f64 * actions as f64,
+            allowed: format!(
+                "at most {} state-action pairs (the trace list indexes them with 32 bits)",
+                TraceList::MAX_PAIRS
+            ),
+        }),
+    }
+}
+
+/// Checks a count of states or actions: at least one.
+pub(crate) fn check_count(name: &'static str, count: usize) -> Result<usize, ParameterError> {
+    if count == 0 { Err(ParameterError { name, value: 0.0, allowed: format!("{name} ≥ 1") }) } else { Ok(count) }
 }
 
 /// Which values a parameter accepts. Every check rejects NaN.

@@ -17,7 +17,7 @@
 //! | [`agent`] | [`QLambda`](agent::QLambda): action values and the sparse trace list, Algorithm 1 lines 14-31 |
 //! | [`policy`] | [`Policy`](policy::Policy): ε-Greedy, Softmax, Max-Boltzmann, VDBE-Softmax |
 //! | [`control`] | [`ExplorationControl`](control::ExplorationControl): fixed, REC-local, REC-global, on the policy-agnostic [`GaussianReinforce`](control::GaussianReinforce) |
-//! | [`run`] | [`Learner`](run::Learner): one agent-environment loop; the per-run generator |
+//! | [`run`] | [`Learner`](run::Learner): one agent-environment loop, or one step at a time (`act`, `learn`); a control per learnable parameter (exploration, λ, α); the per-run generator |
 //! | [`experiment`] | cells of resolved settings, run in parallel, reproducibly |
 //! | [`stats`] | mean, standard error and 95% interval over runs |
 //! | [`config`] | experiment files (TOML) and their sweep axes, into cells |
@@ -40,22 +40,27 @@
 //! ## Example
 //!
 //! ```
-//! use rec_lambda::agent::{QLambda, QLambdaParams};
+//! use rec_lambda::agent::QLambdaParams;
 //! use rec_lambda::control::{RecLocal, RecParams};
-//! use rec_lambda::env::CrawlingRobot;
+//! use rec_lambda::env::{CrawlingRobot, Environment};
 //! use rec_lambda::policy::{ParameterScale, VdbeSoftmax};
 //! use rec_lambda::run::{run_rng, Learner};
 //!
 //! let mut rng = run_rng(1, 0, 0);
 //! let mut robot = CrawlingRobot::new(1.0);
-//! let agent = QLambda::new(25, 4, QLambdaParams::new(1.0, 0.95, 0.9)?);
-//! let rec = RecLocal::new(25, ParameterScale::Log, RecParams::defaults(ParameterScale::Log, 1.0));
-//! let mut learner = Learner::new(agent, VdbeSoftmax::new(25, 4, 1.0), rec);
+//! let (states, actions) = (robot.num_states(), robot.num_actions());
+//! let policy = VdbeSoftmax::new(states, actions, 1.0)?;
+//! let rec = RecLocal::new(states, ParameterScale::Log, RecParams::defaults(ParameterScale::Log, 1.0));
+//! // The agent gets the robot's sizes; policy and control are checked against them.
+//! let mut learner = Learner::for_env(&robot, QLambdaParams::new(1.0, 0.95, 0.9)?, policy, rec)?;
 //! let mut total = 0.0;
-//! learner.run_continuing(&mut robot, 5000, &mut rng, |_, r| total += r);
+//! learner.run_continuing(&mut robot, 5000, &mut rng, |_, r| total += r)?;
 //! println!("average reward per step: {}", total / 5000.0);
-//! # Ok::<(), rec_lambda::ParameterError>(())
+//! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! To drive a learner from outside, one step at a time, use
+//! [`Learner::act`](run::Learner::act) and [`Learner::learn`](run::Learner::learn).
 
 pub mod agent;
 pub mod control;
@@ -64,6 +69,14 @@ mod error;
 pub mod experiment;
 pub mod policy;
 pub mod run;
+pub mod settings;
 pub mod stats;
 
 pub use error::ParameterError;
+
+/// The `rand` crate this library is built on, version 0.10, so that callers
+/// name the same [`Rng`](rand::Rng) the generic functions take. In 0.10
+/// `Rng` is the core trait (`next_u64`, …); the conveniences such as
+/// `rng.random()` and `rng.random_range(..)` are on [`rand::RngExt`], which
+/// must be in scope: `use rec_lambda::rand::RngExt;`.
+pub use rand;

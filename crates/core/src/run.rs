@@ -1,17 +1,21 @@
 //! One run: the agent-environment loop of Algorithm 1, and the run's generator.
 //!
-//! [`Learner`] ties together the three parts a run is made of, the Q(λ)
-//! [`agent`](crate::agent), a [`policy`](crate::policy) and an exploration
-//! [`control`](crate::control), all as type parameters, so the step loop is
-//! monomorphised and dispatches nothing at run time.
+//! [`Learner`] ties together the parts a run is made of, the Q(λ)
+//! [`agent`](crate::agent), a [`policy`](crate::policy) and one
+//! [`control`](crate::control) per learnable parameter (exploration, λ, α),
+//! all as type parameters, so the step loop is monomorphised and dispatches
+//! nothing at run time.
 
-use rand::SeedableRng;
+use std::fmt;
+
+use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use crate::agent::{QLambda, Transition};
-use crate::control::ExplorationControl;
+use crate::ParameterError;
+use crate::agent::{QLambda, QLambdaParams, Transition};
+use crate::control::{ExplorationControl, Fixed};
 use crate::env::{Environment, Step};
-use crate::policy::Policy;
+use crate::policy::{ParameterScale, Policy};
 
 /// The generator every run uses: xoshiro256++, portable and bit-identical on
 /// every platform.
@@ -65,10 +69,147 @@ pub struct Episode {
     pub end: EpisodeEnd,
 }
 
-/// A Q(λ) agent acting through policy `P`, its parameter set by control `C`.
+/// The values a learner's parameter slots gave for one step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepParameters {
+    /// The policy's exploration parameter (ε, τ or φ).
+    pub exploration: f64,
+    /// The trace decay λ.
+    pub lambda: f64,
+    /// The step size α.
+    pub alpha: f64,
+}
+
+/// A part of a learner, or the environment it runs on, as errors name it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    /// The environment.
+    Environment,
+    /// The Q(λ) agent.
+    Agent,
+    /// The policy.
+    Policy,
+    /// The control of the exploration parameter.
+    ExplorationControl,
+    /// The control of λ.
+    LambdaControl,
+    /// The control of α.
+    AlphaControl,
+}
+
+impl fmt::Display for Part {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Part::Environment => "environment",
+            Part::Agent => "agent",
+            Part::Policy => "policy",
+            Part::ExplorationControl => "exploration control",
+            Part::LambdaControl => "λ control",
+            Part::AlphaControl => "α control",
+        })
+    }
+}
+
+/// Why a [`Learner`] could not be built, or not run on an environment: its
+/// parts (or the environment) disagree. Each names the part, what it has and
+/// what is needed.
 ///
 /// ```
 /// use rec_lambda::agent::{QLambda, QLambdaParams};
+/// use rec_lambda::control::Fixed;
+/// use rec_lambda::policy::EpsilonGreedy;
+/// use rec_lambda::run::{Learner, LearnerError, Part};
+///
+/// let agent = QLambda::new(25, 4, QLambdaParams::new(0.1, 0.95, 0.9)?)?;
+/// let err = Learner::new(agent, EpsilonGreedy::new(3), Fixed::new(0.1)).unwrap_err();
+/// assert_eq!(err, LearnerError::Actions { part: Part::Policy, found: 3, reference: Part::Agent, expected: 4 });
+/// assert_eq!(err.to_string(), "the policy is built for 3 actions but the agent has 4: build it for 4 actions");
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LearnerError {
+    /// The agent could not be built with the environment's sizes and the
+    /// parameters given ([`Learner::for_env`]).
+    #[error("the agent cannot be built: {0}")]
+    Agent(#[from] ParameterError),
+    /// A part has another number of actions than the agent or environment.
+    #[error(
+        "the {part} is built for {found} actions but the {reference} has {expected}: build it for {expected} actions"
+    )]
+    Actions {
+        /// The part at fault.
+        part: Part,
+        /// Its number of actions.
+        found: usize,
+        /// What it was compared with.
+        reference: Part,
+        /// The number of actions there.
+        expected: usize,
+    },
+    /// A part with a per-state table has another number of states than the
+    /// agent or environment.
+    #[error(
+        "the {part} is built for {found} states but the {reference} has {expected}: build it for {expected} states"
+    )]
+    States {
+        /// The part at fault.
+        part: Part,
+        /// Its number of states.
+        found: usize,
+        /// What it was compared with.
+        reference: Part,
+        /// The number of states there.
+        expected: usize,
+    },
+    /// The exploration control maps θ to the parameter on another scale
+    /// than the policy's parameter has.
+    #[error(
+        "the exploration control is built for a {control}-scale parameter but the policy's parameter is \
+         {policy}-scale: build the control with ParameterScale::{policy:?}"
+    )]
+    Scale {
+        /// The control's scale.
+        control: ParameterScale,
+        /// The policy's scale.
+        policy: ParameterScale,
+    },
+    /// A λ or α control can give values the parameter does not allow.
+    #[error("the {part} gives values in [{low}, {high}], but allowed is {allowed}")]
+    Values {
+        /// The control at fault.
+        part: Part,
+        /// The smallest value it can give.
+        low: f64,
+        /// The largest value it can give.
+        high: f64,
+        /// What the parameter allows, in words.
+        allowed: &'static str,
+    },
+}
+
+/// A Q(λ) agent acting through policy `P`, with one control per learnable
+/// parameter: `C` sets the policy's exploration parameter, `L` the trace
+/// decay λ and `A` the step size α. `L` and `A` are [`Fixed`] at the
+/// agent's [`QLambdaParams`] unless configured
+/// ([`with_lambda_control`](Self::with_lambda_control),
+/// [`with_alpha_control`](Self::with_alpha_control)).
+///
+/// The constructors refuse parts that disagree ([`LearnerError`]); the run
+/// loops refuse an environment of other sizes.
+///
+/// # One step
+///
+/// A step is [`act`](Self::act) (A1:5-11), the environment's step (A1:12-13)
+/// and [`learn`](Self::learn) (A1:14-36); [`run_continuing`](Self::run_continuing)
+/// and [`run_episode`](Self::run_episode) loop over exactly these. Its
+/// random draws come in this order: the exploration parameter (Eq. 8 under
+/// REC-local), then λ, then α, then the policy's action selection, then the
+/// environment. A [`Fixed`] control draws nothing. An episode starts with the
+/// environment's reset, then the controls' `begin_episode` in the same order
+/// (REC-global draws its θ there).
+///
+/// ```
+/// use rec_lambda::agent::QLambdaParams;
 /// use rec_lambda::control::Fixed;
 /// use rec_lambda::env::{CrawlingRobot, Environment};
 /// use rec_lambda::policy::EpsilonGreedy;
@@ -76,78 +217,308 @@ pub struct Episode {
 ///
 /// let mut rng = run_rng(1, 0, 0);
 /// let mut robot = CrawlingRobot::new(1.0);
-/// let agent = QLambda::new(25, 4, QLambdaParams::new(1.0, 0.95, 0.9)?);
-/// let mut learner = Learner::new(agent, EpsilonGreedy::new(4), Fixed::new(0.1));
+/// let params = QLambdaParams::new(1.0, 0.95, 0.9)?;
+/// let mut learner = Learner::for_env(&robot, params, EpsilonGreedy::new(4), Fixed::new(0.1))?;
 /// let mut total = 0.0;
-/// learner.run_continuing(&mut robot, 5000, &mut rng, |_, reward| total += reward);
+/// learner.run_continuing(&mut robot, 5000, &mut rng, |_, reward| total += reward)?;
 /// assert!(total / 5000.0 > 2.0); // it learned to crawl (5.75 is the optimum)
-/// # Ok::<(), rec_lambda::ParameterError>(())
+/// # Ok::<(), rec_lambda::run::LearnerError>(())
 /// ```
 #[derive(Debug, Clone)]
-pub struct Learner<P, C> {
+pub struct Learner<P, C, L = Fixed, A = Fixed> {
     /// Action values and traces.
     pub agent: QLambda,
     /// How actions are chosen.
     pub policy: P,
-    /// Who sets the policy's parameter.
+    /// Who sets the policy's exploration parameter.
     pub control: C,
+    /// Who sets λ.
+    pub lambda_control: L,
+    /// Who sets α.
+    pub alpha_control: A,
+    /// The state and parameters of the step [`act`](Self::act) began and
+    /// [`learn`](Self::learn) has not finished.
+    in_progress: Option<(usize, StepParameters)>,
 }
 
 impl<P: Policy, C: ExplorationControl> Learner<P, C> {
-    /// Puts the parts together.
-    pub fn new(agent: QLambda, policy: P, control: C) -> Self {
-        Self { agent, policy, control }
+    /// Puts the parts together, with λ and α fixed at the agent's
+    /// parameters. Refuses a policy or control built for other sizes than
+    /// the agent, and a control on another scale than the policy's.
+    pub fn new(agent: QLambda, policy: P, control: C) -> Result<Self, LearnerError> {
+        let QLambdaParams { lambda, alpha, .. } = *agent.params();
+        let (states, actions) = (agent.num_states(), agent.num_actions());
+        let learner = Self {
+            agent,
+            policy,
+            control,
+            lambda_control: Fixed::new(lambda),
+            alpha_control: Fixed::new(alpha),
+            in_progress: None,
+        };
+        learner.check_parts(states, actions, Part::Agent)?;
+        Ok(learner)
     }
 
-    /// One pass through Algorithm 1's loop body (lines 4-36) from `state`.
-    pub fn step<E: Environment, R: rand::Rng + ?Sized>(&mut self, env: &mut E, state: usize, rng: &mut R) -> Step {
-        // A1:5-11 — exploration parameter (Eq. 8 under REC), then the action.
-        let parameter = self.control.parameter(state, rng);
-        let action = self.policy.select(self.agent.values(state), state, parameter, rng);
+    /// A learner for `env`: the agent gets the environment's numbers of
+    /// states and actions and `params`; the policy and control are checked
+    /// against the environment as [`new`](Self::new) checks them.
+    pub fn for_env<E: Environment>(
+        env: &E,
+        params: QLambdaParams,
+        policy: P,
+        control: C,
+    ) -> Result<Self, LearnerError> {
+        let (states, actions) = (env.num_states(), env.num_actions());
+        let agent = QLambda::new(states, actions, params)?;
+        let learner = Self {
+            agent,
+            policy,
+            control,
+            lambda_control: Fixed::new(params.lambda),
+            alpha_control: Fixed::new(params.alpha),
+            in_progress: None,
+        };
+        learner.check_parts(states, actions, Part::Environment)?;
+        Ok(learner)
+    }
+}
+
+impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationControl> Learner<P, C, L, A> {
+    /// The learner with `lambda_control` in its λ slot. Refuses a control
+    /// for other states than the agent's, or one that can give a λ outside
+    /// [0, 1].
+    pub fn with_lambda_control<L2: ExplorationControl>(
+        self,
+        lambda_control: L2,
+    ) -> Result<Learner<P, C, L2, A>, LearnerError> {
+        let Self { agent, policy, control, alpha_control, .. } = self;
+        let learner = Learner { agent, policy, control, lambda_control, alpha_control, in_progress: None };
+        learner.check_parts(learner.agent.num_states(), learner.agent.num_actions(), Part::Agent)?;
+        Ok(learner)
+    }
+
+    /// The learner with `alpha_control` in its α slot. Refuses a control
+    /// for other states than the agent's, or one that can give an α outside
+    /// (0, 1].
+    pub fn with_alpha_control<A2: ExplorationControl>(
+        self,
+        alpha_control: A2,
+    ) -> Result<Learner<P, C, L, A2>, LearnerError> {
+        let Self { agent, policy, control, lambda_control, .. } = self;
+        let learner = Learner { agent, policy, control, lambda_control, alpha_control, in_progress: None };
+        learner.check_parts(learner.agent.num_states(), learner.agent.num_actions(), Part::Agent)?;
+        Ok(learner)
+    }
+
+    /// Checks that the learner fits `env`: the agent, and every part with a
+    /// size, has the environment's numbers of states and actions. The run
+    /// loops call it first.
+    pub fn check_env<E: Environment>(&self, env: &E) -> Result<(), LearnerError> {
+        let (states, actions) = (env.num_states(), env.num_actions());
+        let reference = Part::Environment;
+        if self.agent.num_actions() != actions {
+            return Err(LearnerError::Actions {
+                part: Part::Agent,
+                found: self.agent.num_actions(),
+                reference,
+                expected: actions,
+            });
+        }
+        if self.agent.num_states() != states {
+            let found = self.agent.num_states();
+            return Err(LearnerError::States { part: Part::Agent, found, reference, expected: states });
+        }
+        self.check_parts(states, actions, reference)
+    }
+
+    /// Checks the policy and the controls against `states` and `actions` of
+    /// `reference`, the scale of the exploration control against the
+    /// policy's, and the values the λ and α controls can give. (Which values
+    /// of the exploration parameter a policy allows is checked with the
+    /// policy: [`CellSpec::validated`](crate::experiment::CellSpec::validated).)
+    fn check_parts(&self, states: usize, actions: usize, reference: Part) -> Result<(), LearnerError> {
+        if self.policy.num_actions() != actions {
+            let found = self.policy.num_actions();
+            return Err(LearnerError::Actions { part: Part::Policy, found, reference, expected: actions });
+        }
+        let tables = [
+            (Part::Policy, self.policy.num_states()),
+            (Part::ExplorationControl, self.control.num_states()),
+            (Part::LambdaControl, self.lambda_control.num_states()),
+            (Part::AlphaControl, self.alpha_control.num_states()),
+        ];
+        for (part, found) in tables {
+            if let Some(found) = found
+                && found != states
+            {
+                return Err(LearnerError::States { part, found, reference, expected: states });
+            }
+        }
+        let policy = self.policy.scale();
+        if let Some(control) = self.control.scale()
+            && control != policy
+        {
+            return Err(LearnerError::Scale { control, policy });
+        }
+        check_values(Part::LambdaControl, self.lambda_control.value_range(), "0 ≤ λ ≤ 1", |low, high| {
+            low >= 0.0 && high <= 1.0 && low <= high
+        })?;
+        check_values(Part::AlphaControl, self.alpha_control.value_range(), "0 < α ≤ 1", |low, high| {
+            low > 0.0 && high <= 1.0 && low <= high
+        })
+    }
+
+    /// The parameters of the step [`act`](Self::act) began, until
+    /// [`learn`](Self::learn) finishes it; `None` between steps.
+    pub fn step_parameters(&self) -> Option<StepParameters> {
+        self.in_progress.map(|(_, parameters)| parameters)
+    }
+
+    /// Starts an episode (or the one endless episode of a continuing task):
+    /// clears the traces, then calls the controls' `begin_episode` in slot
+    /// order (exploration, λ, α). Call it after the environment's reset, as
+    /// the run loops do, to draw in the same order.
+    pub fn begin_episode<R: Rng + ?Sized>(&mut self, rng: &mut R) {
+        self.agent.begin_episode();
+        self.control.begin_episode(rng);
+        self.lambda_control.begin_episode(rng);
+        self.alpha_control.begin_episode(rng);
+        self.in_progress = None;
+    }
+
+    /// Ends an episode with undiscounted return `episode_return`: the
+    /// controls learn from it (REC-global, Eq. 13), in slot order.
+    pub fn end_episode(&mut self, episode_return: f64) {
+        self.control.end_episode(episode_return);
+        self.lambda_control.end_episode(episode_return);
+        self.alpha_control.end_episode(episode_return);
+    }
+
+    /// The first half of a step, A1:5-11: the slots draw this step's
+    /// parameters (exploration, then λ, then α) and the policy selects the
+    /// action in `state`, which is returned. The parameters are kept for
+    /// [`learn`](Self::learn).
+    ///
+    /// # Panics
+    ///
+    /// If `state` is not one of the agent's.
+    pub fn act<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> usize {
+        let states = self.agent.num_states();
+        assert!(state < states, "state {state} of a learner for {states} states");
+        let parameters = self.parameters(state, rng);
+        let action = self.select(state, &parameters, rng);
+        self.in_progress = Some((state, parameters));
+        action
+    }
+
+    /// The second half of a step, A1:14-36, for the transition from the
+    /// state [`act`](Self::act) was called with: the Q(λ) update with the
+    /// step's λ and α, VDBE's Eq. 7 with the step's exploration parameter,
+    /// and REC-local's feedback ρ. After a terminal transition (or when the
+    /// caller cuts an episode), call [`end_episode`](Self::end_episode).
+    ///
+    /// # Panics
+    ///
+    /// Without an `act` before it (each `act` allows one `learn`), if the
+    /// transition starts in another state than that `act`, or if its action
+    /// or successor is not one of the agent's.
+    pub fn learn(&mut self, transition: &Transition) {
+        let Some((state, parameters)) = self.in_progress.take() else {
+            panic!("learn without act: call act(state) first, then learn with the transition it led to");
+        };
+        assert_eq!(transition.state, state, "the transition must start in the state act was called with");
+        let states = self.agent.num_states();
+        assert!(transition.next_state < states, "successor {} of a learner for {states} states", transition.next_state);
+        self.update(transition, &parameters);
+    }
+
+    /// A1:5-6 — this step's parameters: the exploration parameter (Eq. 8
+    /// under REC-local), then λ, then α.
+    fn parameters<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> StepParameters {
+        let exploration = self.control.parameter(state, rng);
+        let lambda = self.lambda_control.parameter(state, rng);
+        let alpha = self.alpha_control.parameter(state, rng);
+        StepParameters { exploration, lambda, alpha }
+    }
+
+    /// A1:7-11 — the policy's action in `state`.
+    fn select<R: Rng + ?Sized>(&mut self, state: usize, parameters: &StepParameters, rng: &mut R) -> usize {
+        self.policy.select(self.agent.values(state), state, parameters.exploration, rng)
+    }
+
+    /// A1:14-36 for `t` with this step's `parameters`.
+    ///
+    /// Always inlined, and with it [`QLambda::learn`] and the trace list's
+    /// pass: the step loop then compiles as one function, as it did before
+    /// `step` was split into act and learn (out of line it costs about 4%
+    /// more instructions per step).
+    #[inline(always)]
+    fn update(&mut self, t: &Transition, parameters: &StepParameters) {
+        // A1:14-31 — Q(λ) update with the step's λ and α; VDBE adapts ε(s_e)
+        // from each change with the step's φ (Eq. 7).
+        let StepParameters { exploration, lambda, alpha } = *parameters;
+        let policy = &mut self.policy;
+        self.agent.learn(t, lambda, alpha, |s_e, change| policy.observe_value_change(s_e, change, exploration));
+        // A1:32-36 — local REC, with ρ from the updated values.
+        if self.control.wants_step_feedback()
+            || self.lambda_control.wants_step_feedback()
+            || self.alpha_control.wants_step_feedback()
+        {
+            let rho = self.agent.target(t.reward, t.next_state, t.terminal);
+            self.control.observe_step(t.state, rho);
+            self.lambda_control.observe_step(t.state, rho);
+            self.alpha_control.observe_step(t.state, rho);
+        }
+    }
+
+    /// One pass through Algorithm 1's loop body (lines 5-36) from `state`:
+    /// act, the environment's step, learn.
+    fn step<E: Environment, R: Rng + ?Sized>(&mut self, env: &mut E, state: usize, rng: &mut R) -> Step {
+        // A1:5-11
+        let parameters = self.parameters(state, rng);
+        let action = self.select(state, &parameters, rng);
         // A1:12-13
         let step = env.step(action, rng);
-        // A1:14-31 — Q(λ) update; VDBE adapts ε(s_e) from each change (Eq. 7).
+        // A1:14-36
         let transition =
             Transition { state, action, reward: step.reward, next_state: step.state, terminal: step.terminal };
-        let policy = &mut self.policy;
-        self.agent.learn(&transition, |s_e, change| policy.observe_value_change(s_e, change, parameter));
-        // A1:32-36 — local REC, with ρ from the updated values.
-        if self.control.wants_step_feedback() {
-            let rho = self.agent.target(step.reward, step.state, step.terminal);
-            self.control.observe_step(state, rho);
-        }
+        self.update(&transition, &parameters);
         step
     }
 
     /// A continuing task for `steps` steps from the environment's start
-    /// state; `on_reward(t, r)` sees every reward.
-    pub fn run_continuing<E: Environment, R: rand::Rng + ?Sized>(
+    /// state; `on_reward(t, r)` sees every reward. Refuses an environment of
+    /// other sizes ([`check_env`](Self::check_env)) before it draws anything.
+    pub fn run_continuing<E: Environment, R: Rng + ?Sized>(
         &mut self,
         env: &mut E,
         steps: u64,
         rng: &mut R,
         mut on_reward: impl FnMut(u64, f64),
-    ) {
+    ) -> Result<(), LearnerError> {
+        self.check_env(env)?;
         let mut state = env.reset(rng);
-        self.agent.begin_episode();
-        self.control.begin_episode(rng);
+        self.begin_episode(rng);
         for t in 0..steps {
             let step = self.step(env, state, rng);
             on_reward(t, step.reward);
             state = step.state;
         }
+        Ok(())
     }
 
-    /// One episode of at most `max_steps` steps.
-    pub fn run_episode<E: Environment, R: rand::Rng + ?Sized>(
+    /// One episode of at most `max_steps` steps. Refuses an environment of
+    /// other sizes ([`check_env`](Self::check_env)) before it draws anything.
+    pub fn run_episode<E: Environment, R: Rng + ?Sized>(
         &mut self,
         env: &mut E,
         max_steps: u64,
         rng: &mut R,
-    ) -> Episode {
+    ) -> Result<Episode, LearnerError> {
+        self.check_env(env)?;
         let mut state = env.reset(rng);
-        self.agent.begin_episode();
-        self.control.begin_episode(rng);
+        self.begin_episode(rng);
         let mut episode = Episode { episode_return: 0.0, length: 0, end: EpisodeEnd::StepLimit };
         while episode.length < max_steps {
             let step = self.step(env, state, rng);
@@ -159,7 +530,17 @@ impl<P: Policy, C: ExplorationControl> Learner<P, C> {
             }
             state = step.state;
         }
-        self.control.end_episode(episode.episode_return);
-        episode
+        self.end_episode(episode.episode_return);
+        Ok(episode)
     }
+}
+
+/// Checks that the values `[low, high]` a control can give are allowed.
+fn check_values(
+    part: Part,
+    (low, high): (f64, f64),
+    allowed: &'static str,
+    allows: impl Fn(f64, f64) -> bool,
+) -> Result<(), LearnerError> {
+    if allows(low, high) { Ok(()) } else { Err(LearnerError::Values { part, low, high, allowed }) }
 }

@@ -1,33 +1,63 @@
 //! Watkins' Q(λ) with replacing traces, as Algorithm 1 lines 14-31.
+//!
+//! This is the paper's variant of Watkins' Q(λ) (docs/MODEL.md §1), not the
+//! textbook one: the greedy test is on the action just taken, `a_t`, with the
+//! values before this step's update (A1:18-19), and the traces are cut after
+//! that exploratory action (A1:29-30), which then gets a one-step backup.
+//! Textbook Watkins' Q(λ) instead tests the *next* action `a_{t+1}` and cuts
+//! the traces before it.
+//!
+//! λ and α are not read from [`QLambdaParams`] on every step: [`QLambda::learn`]
+//! takes the values the learner's λ and α slots produced for the step (see
+//! [`Learner`](crate::run::Learner)); the parameters hold the values the
+//! fixed slots are built from.
 
 use std::num::NonZeroUsize;
 
 use serde::{Deserialize, Serialize};
 
 use super::TraceList;
-use crate::error::{ParameterError, Range};
+use crate::error::{ParameterError, Range, check_table};
 
 /// The learning parameters of Q(λ).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct QLambdaParams {
-    /// Step size α ∈ (0, 1] (Eq. 3).
+    /// Step size α ∈ (0, 1] (Eq. 3): the value of a fixed α slot.
     pub alpha: f64,
     /// Discount γ ∈ (0, 1] (Eq. 1).
     pub gamma: f64,
-    /// Trace decay λ ∈ [0, 1].
+    /// Trace decay λ ∈ [0, 1]: the value of a fixed λ slot.
     pub lambda: f64,
     /// Θ > 0: a trace below it leaves the list (A1:23). Default 0.001 (our choice).
     pub trace_threshold: f64,
     /// Zero the traces of the other actions of a visited state (Singh & Sutton's
     /// variant). Off by default, as in the paper and its reference code.
     pub zero_other_traces: bool,
+    /// The initial action value Q(s,a) of every pair (A1:1); default 0.
+    /// Above the returns to expect it is optimistic and drives exploration.
+    ///
+    /// Left out of the serialised form when it is exactly +0.0 (−0.0 is
+    /// kept), so that the JSON of existing cells, and with it their keys and
+    /// random streams, does not change.
+    #[serde(default, skip_serializing_if = "is_default_q_init")]
+    pub q_init: f64,
+}
+
+/// Whether `q_init` has the bits of the default, +0.0.
+fn is_default_q_init(q_init: &f64) -> bool {
+    q_init.to_bits() == 0.0f64.to_bits()
 }
 
 impl QLambdaParams {
-    /// Default Θ (our choice, MODEL.md §1).
+    /// Default Θ (our choice, docs/MODEL.md §1).
     pub const DEFAULT_TRACE_THRESHOLD: f64 = 0.001;
 
-    /// Checked parameters with the default Θ and traces of other actions kept.
+    /// The largest `|q_init|` [`validated`](Self::validated) accepts: the
+    /// bound on rewards ([`MAX_REWARD_SCALE`](crate::experiment::MAX_REWARD_SCALE)).
+    pub const MAX_Q_INIT: f64 = 1e100;
+
+    /// Checked parameters with the default Θ, traces of other actions kept
+    /// and Q(s,a) starting at 0.
     ///
     /// ```
     /// use rec_lambda::agent::QLambdaParams;
@@ -37,8 +67,15 @@ impl QLambdaParams {
     /// # Ok::<(), rec_lambda::ParameterError>(())
     /// ```
     pub fn new(alpha: f64, gamma: f64, lambda: f64) -> Result<Self, ParameterError> {
-        Self { alpha, gamma, lambda, trace_threshold: Self::DEFAULT_TRACE_THRESHOLD, zero_other_traces: false }
-            .validated()
+        Self {
+            alpha,
+            gamma,
+            lambda,
+            trace_threshold: Self::DEFAULT_TRACE_THRESHOLD,
+            zero_other_traces: false,
+            q_init: 0.0,
+        }
+        .validated()
     }
 
     /// Checks every field against its allowed range.
@@ -47,6 +84,14 @@ impl QLambdaParams {
         Range::OpenClosed(0.0, 1.0).check("gamma", self.gamma)?;
         Range::Closed(0.0, 1.0).check("lambda", self.lambda)?;
         Range::Positive.check("trace_threshold", self.trace_threshold)?;
+        // Not `Range::Closed`, which would print 1e100 with all its digits.
+        if self.q_init.is_nan() || self.q_init.abs() > Self::MAX_Q_INIT {
+            return Err(ParameterError {
+                name: "q_init",
+                value: self.q_init,
+                allowed: "-1e100 ≤ q_init ≤ 1e100 (the bound on rewards)".into(),
+            });
+        }
         Ok(self)
     }
 }
@@ -70,26 +115,47 @@ pub struct Transition {
 ///
 /// ```
 /// use rec_lambda::agent::{QLambda, QLambdaParams, Transition};
-/// let mut agent = QLambda::new(2, 2, QLambdaParams::new(0.5, 0.9, 0.8)?);
+/// let params = QLambdaParams::new(0.5, 0.9, 0.8)?;
+/// let mut agent = QLambda::new(2, 2, params)?;
 /// let t = Transition { state: 0, action: 1, reward: 2.0, next_state: 1, terminal: false };
-/// let td_error = agent.learn(&t, |_, _| {});
+/// let td_error = agent.learn(&t, params.lambda, params.alpha, |_, _| {});
 /// assert_eq!(td_error, 2.0);                 // Δ = 2 + 0.9·0 − 0
 /// assert_eq!(agent.value(0, 1), 1.0);        // Q += α·Δ·e = 0.5·2·1
+/// assert!(QLambda::new(10, 0, params).is_err()); // no actions
 /// # Ok::<(), rec_lambda::ParameterError>(())
 /// ```
 #[derive(Debug, Clone)]
 pub struct QLambda {
     params: QLambdaParams,
-    num_actions: usize,
+    num_states: usize,
+    num_actions: NonZeroUsize,
     q: Vec<f64>,
     traces: TraceList,
 }
 
 impl QLambda {
-    /// All values 0 (A1:1), no traces.
-    pub fn new(num_states: usize, num_actions: usize, params: QLambdaParams) -> Self {
-        let num_pairs = num_states * num_actions;
-        Self { params, num_actions, q: vec![0.0; num_pairs], traces: TraceList::new(num_pairs) }
+    /// All values `q_init` (A1:1), no traces.
+    ///
+    /// Refuses parameters that [`QLambdaParams::validated`] refuses, and a
+    /// table without states or actions or with more than
+    /// [`TraceList::MAX_PAIRS`]
+    /// pairs.
+    pub fn new(num_states: usize, num_actions: usize, params: QLambdaParams) -> Result<Self, ParameterError> {
+        let params = params.validated()?;
+        let num_pairs = check_table(num_states, num_actions)?;
+        let num_actions = NonZeroUsize::new(num_actions).expect("checked: at least one action");
+        let (q, traces) = (vec![params.q_init; num_pairs], TraceList::new(num_pairs));
+        Ok(Self { params, num_states, num_actions, q, traces })
+    }
+
+    /// Number of states the table has.
+    pub fn num_states(&self) -> usize {
+        self.num_states
+    }
+
+    /// Number of actions per state.
+    pub fn num_actions(&self) -> usize {
+        self.num_actions.get()
     }
 
     /// The parameters.
@@ -99,13 +165,14 @@ impl QLambda {
 
     /// `Q(s, ·)`, the values of every action in `state`.
     pub fn values(&self, state: usize) -> &[f64] {
-        let start = state * self.num_actions;
-        &self.q[start..start + self.num_actions]
+        let n = self.num_actions.get();
+        let start = state * n;
+        &self.q[start..start + n]
     }
 
     /// `Q(s, a)`.
     pub fn value(&self, state: usize, action: usize) -> f64 {
-        self.q[state * self.num_actions + action]
+        self.q[state * self.num_actions.get() + action]
     }
 
     /// The whole table, state-major: `Q(s,a)` is at `s · |A| + a`.
@@ -126,27 +193,42 @@ impl QLambda {
     /// The one-step target `r + γ·max_b Q(s', b)`, or `r` if `s'` is terminal.
     ///
     /// It is Δ's target (Eq. 3, A1:15) before the update and REC-local's
-    /// performance measure ρ (A1:33) after it.
+    /// performance measure ρ (A1:33) after it. For ρ we follow A1:33, which
+    /// has the discount γ; the paper's Eq. 11 omits it (`ρ = r + max_b
+    /// Q(s',b)`). With γ = 1 the two agree (docs/MODEL.md §3).
     pub fn target(&self, reward: f64, next_state: usize, terminal: bool) -> f64 {
         if terminal { reward } else { reward + self.params.gamma * self.max_value(next_state) }
     }
 
-    /// Clears the trace list: call at the start of every episode (MODEL.md §1.6).
+    /// Clears the trace list: call at the start of every episode (docs/MODEL.md §1.6).
     pub fn begin_episode(&mut self) {
         self.traces.clear();
     }
 
-    /// One learning step, A1:14-31. Returns the TD error Δ.
+    /// One learning step, A1:14-31, with this step's trace decay `lambda`
+    /// and step size `alpha` (the values the learner's λ and α slots
+    /// produced; [`QLambdaParams`]' `lambda` and `alpha` are not read here).
+    /// Returns the TD error Δ.
     ///
     /// `on_update(s_e, α·Δ·e(s_e,a_e))` is called for every value it changes,
     /// with the change; VDBE-Softmax adapts its ε(s_e) from it (Eq. 7).
-    pub fn learn(&mut self, t: &Transition, mut on_update: impl FnMut(usize, f64)) -> f64 {
-        let QLambdaParams { alpha, gamma, lambda, trace_threshold, zero_other_traces } = self.params;
-        let n = self.num_actions;
-        let pair = t.state * n + t.action;
+    ///
+    /// # Panics
+    ///
+    /// If a state or the action of `t` is outside the table.
+    // Inlined into the learner's step loop (see `Learner::update`).
+    #[inline(always)]
+    pub fn learn(&mut self, t: &Transition, lambda: f64, alpha: f64, mut on_update: impl FnMut(usize, f64)) -> f64 {
+        debug_assert!((0.0..=1.0).contains(&lambda) && alpha > 0.0 && alpha <= 1.0, "λ = {lambda}, α = {alpha}");
+        let QLambdaParams { gamma, trace_threshold, zero_other_traces, .. } = self.params;
         // Non-zero, so `p / actions` cannot panic and is compiled away when
         // `on_update` ignores the state.
-        let actions = NonZeroUsize::new(n).expect("at least one action");
+        let actions = self.num_actions;
+        let n = actions.get();
+        // An action past the row would silently update the next state's.
+        // (A constant message: a formatted one grows the step loop.)
+        assert!(t.action < n, "the transition's action is not one of the table's actions");
+        let pair = t.state * n + t.action;
 
         // A1:15 — Δ ← r + γ·max_b Q(s',b) − Q(s,a)
         let td_error = self.target(t.reward, t.next_state, t.terminal) - self.q[pair];

@@ -36,9 +36,18 @@ pub struct TraceList {
 }
 
 impl TraceList {
+    /// The most state-action pairs a list can index: slots are 32 bits, one
+    /// value marks an absent pair.
+    pub const MAX_PAIRS: usize = ABSENT as usize - 1;
+
     /// An empty list for a table of `num_pairs` state-action pairs.
+    ///
+    /// # Panics
+    ///
+    /// If `num_pairs` exceeds [`Self::MAX_PAIRS`]
+    /// ([`QLambda::new`](super::QLambda::new) refuses such a table).
     pub fn new(num_pairs: usize) -> Self {
-        assert!(num_pairs < ABSENT as usize, "at most 2^32 - 1 state-action pairs");
+        assert!(num_pairs <= Self::MAX_PAIRS, "at most {} state-action pairs", Self::MAX_PAIRS);
         Self { entries: Vec::with_capacity(num_pairs.min(1024)), slot: vec![ABSENT; num_pairs] }
     }
 
@@ -99,6 +108,8 @@ impl TraceList {
 
     /// For every entry in order: `credit(pair, e)`, then `e ← decay · e`, and
     /// the entry is dropped when `e < threshold` (A1:20-27).
+    // Inlined into the learner's step loop (see `Learner::update`).
+    #[inline(always)]
     pub fn credit_and_decay(&mut self, decay: f64, threshold: f64, mut credit: impl FnMut(usize, f64)) {
         let mut kept = 0;
         for i in 0..self.entries.len() {

@@ -9,6 +9,10 @@
 //! Both REC variants are built on [`GaussianReinforce`], Williams' REINFORCE
 //! learner for one bounded Gaussian, which knows nothing of policies: it can
 //! learn any scalar (λ or α, say) from any performance signal.
+//!
+//! The same [`ExplorationControl`] trait sets the learner's other parameter
+//! slots, λ and α ([`Learner`](crate::run::Learner)); for now they are
+//! [`Fixed`] (REC for λ and α is future work).
 
 mod gaussian;
 mod rec;
@@ -21,7 +25,8 @@ use rand::Rng;
 use crate::error::{ParameterError, Range};
 use crate::policy::ParameterScale;
 
-/// Decides the exploration parameter of each step and learns from feedback.
+/// Decides a parameter of each step and learns from feedback: the policy's
+/// exploration parameter, or the learner's λ or α.
 ///
 /// The learner calls, in this order: [`begin_episode`](Self::begin_episode)
 /// once per episode; per step [`parameter`](Self::parameter) before the
@@ -29,18 +34,40 @@ use crate::policy::ParameterScale;
 /// [`end_episode`](Self::end_episode) when an episode ends. A continuing task
 /// has one endless episode.
 ///
+/// What a control was built for, [`scale`](Self::scale),
+/// [`num_states`](Self::num_states) and [`value_range`](Self::value_range),
+/// lets a [`Learner`](crate::run::Learner) refuse one that does not fit.
+///
 /// ```
 /// use rec_lambda::control::{ExplorationControl, Fixed};
 /// let mut rng = rec_lambda::run::run_rng(1, 0, 0);
 /// let mut control = Fixed::new(0.1);
 /// assert_eq!(control.parameter(3, &mut rng), 0.1);
+/// assert_eq!((control.scale(), control.num_states(), control.value_range()), (None, None, (0.1, 0.1)));
 /// ```
 pub trait ExplorationControl {
     /// A new episode starts.
     fn begin_episode<R: Rng + ?Sized>(&mut self, _rng: &mut R) {}
 
-    /// The parameter value (ε, τ or φ) to act with in `state` now.
+    /// The parameter value (ε, τ or φ; or λ, α) to act with in `state` now.
     fn parameter<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> f64;
+
+    /// The closed interval `[low, high]` that every value of
+    /// [`parameter`](Self::parameter) lies in (for REC: its θ bounds mapped
+    /// through its scale).
+    fn value_range(&self) -> (f64, f64);
+
+    /// How the control maps its θ to the parameter, for controls that draw
+    /// θ (REC); `None` for a [`Fixed`] value.
+    fn scale(&self) -> Option<ParameterScale> {
+        None
+    }
+
+    /// The number of states, for controls that keep a table per state
+    /// (REC-local); `None` for the others, which serve any.
+    fn num_states(&self) -> Option<usize> {
+        None
+    }
 
     /// After the step from `state`: `rho = r + γ·max_b Q(s',b)`, computed from
     /// the values after the Q update (A1:33).
@@ -67,16 +94,23 @@ pub trait ExplorationControl {
     }
 }
 
-/// A constant parameter value, given in value space (ε, τ or φ).
+/// A constant parameter value, given in value space (ε, τ or φ; λ or α).
+/// It draws no random number.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Fixed {
     value: f64,
 }
 
 impl Fixed {
-    /// Always `value`.
+    /// Always `value`. Whether it is allowed is checked where it is used
+    /// ([`Learner::new`](crate::run::Learner::new)).
     pub fn new(value: f64) -> Self {
         Self { value }
+    }
+
+    /// The value.
+    pub fn value(&self) -> f64 {
+        self.value
     }
 }
 
@@ -84,9 +118,13 @@ impl ExplorationControl for Fixed {
     fn parameter<R: Rng + ?Sized>(&mut self, _state: usize, _rng: &mut R) -> f64 {
         self.value
     }
+
+    fn value_range(&self) -> (f64, f64) {
+        (self.value, self.value)
+    }
 }
 
-/// Every REC setting of MODEL.md §3, in θ space.
+/// Every REC setting of docs/MODEL.md §3, in θ space.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RecParams {
     /// Bounds of θ (and of μ) and of σ.
@@ -103,7 +141,7 @@ impl RecParams {
     /// The largest σ bound [`validated`](Self::validated) accepts.
     pub const MAX_SIGMA: f64 = 1e100;
 
-    /// MODEL.md §3's defaults for a policy's scale, with REC step size `step_size`
+    /// docs/MODEL.md §3's defaults for a policy's scale, with REC step size `step_size`
     /// (by default the Q-learning α).
     ///
     /// ```

@@ -2,7 +2,7 @@
 
 use rand::Rng;
 
-use super::{ExplorationControl, GaussianReinforce, RecParams};
+use super::{ExplorationControl, GaussianReinforce, RecBounds, RecParams};
 use crate::policy::ParameterScale;
 
 /// Local REC (Eq. 8-12, A1:5-6 and A1:33-36): a Gaussian per state.
@@ -26,13 +26,14 @@ use crate::policy::ParameterScale;
 pub struct RecLocal {
     learners: Vec<GaussianReinforce>,
     scale: ParameterScale,
+    bounds: RecBounds,
     theta: f64,
 }
 
 impl RecLocal {
     /// One learner per state, each starting from `params`.
     pub fn new(num_states: usize, scale: ParameterScale, params: RecParams) -> Self {
-        Self { learners: vec![params.learner(); num_states], scale, theta: params.mu_init }
+        Self { learners: vec![params.learner(); num_states], scale, bounds: params.bounds, theta: params.mu_init }
     }
 
     /// The Gaussian of `state`.
@@ -54,6 +55,18 @@ impl ExplorationControl for RecLocal {
 
     fn observe_step(&mut self, state: usize, rho: f64) {
         self.learners[state].update(self.theta, rho);
+    }
+
+    fn value_range(&self) -> (f64, f64) {
+        value_range(self.scale, &self.bounds)
+    }
+
+    fn scale(&self) -> Option<ParameterScale> {
+        Some(self.scale)
+    }
+
+    fn num_states(&self) -> Option<usize> {
+        Some(self.learners.len())
     }
 
     fn wants_step_feedback(&self) -> bool {
@@ -86,6 +99,7 @@ impl ExplorationControl for RecLocal {
 pub struct RecGlobal {
     learner: GaussianReinforce,
     scale: ParameterScale,
+    bounds: RecBounds,
     theta: f64,
     value: f64,
 }
@@ -93,7 +107,13 @@ pub struct RecGlobal {
 impl RecGlobal {
     /// A learner starting from `params`.
     pub fn new(scale: ParameterScale, params: RecParams) -> Self {
-        Self { learner: params.learner(), scale, theta: params.mu_init, value: scale.value(params.mu_init) }
+        Self {
+            learner: params.learner(),
+            scale,
+            bounds: params.bounds,
+            theta: params.mu_init,
+            value: scale.value(params.mu_init),
+        }
     }
 
     /// The Gaussian.
@@ -121,7 +141,21 @@ impl ExplorationControl for RecGlobal {
         self.learner.update(self.theta, episode_return);
     }
 
+    fn value_range(&self) -> (f64, f64) {
+        value_range(self.scale, &self.bounds)
+    }
+
+    fn scale(&self) -> Option<ParameterScale> {
+        Some(self.scale)
+    }
+
     fn is_finite(&self) -> bool {
         self.learner.is_finite()
     }
+}
+
+/// The values REC can give: its θ bounds through its scale (θ ↦ θ or
+/// θ ↦ exp θ, both increasing).
+fn value_range(scale: ParameterScale, bounds: &RecBounds) -> (f64, f64) {
+    (scale.value(bounds.theta_min), scale.value(bounds.theta_max))
 }

@@ -19,7 +19,8 @@ pub struct EpsilonGreedy {
 }
 
 impl EpsilonGreedy {
-    /// ε-Greedy over `num_actions` actions.
+    /// ε-Greedy over `num_actions` actions. A learner refuses it unless
+    /// `num_actions` is its agent's.
     pub fn new(num_actions: usize) -> Self {
         Self { num_actions }
     }
@@ -28,6 +29,10 @@ impl EpsilonGreedy {
 impl Policy for EpsilonGreedy {
     fn scale(&self) -> ParameterScale {
         ParameterScale::Linear
+    }
+
+    fn num_actions(&self) -> usize {
+        self.num_actions
     }
 
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], _state: usize, epsilon: f64, rng: &mut R) -> usize {

@@ -27,6 +27,16 @@ pub enum ParameterScale {
     Log,
 }
 
+/// `linear` or `log`.
+impl std::fmt::Display for ParameterScale {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            ParameterScale::Linear => "linear",
+            ParameterScale::Log => "log",
+        })
+    }
+}
+
 impl ParameterScale {
     /// θ ↦ parameter value.
     ///
@@ -63,6 +73,15 @@ impl ParameterScale {
 pub trait Policy {
     /// How REC's θ maps to this policy's parameter.
     fn scale(&self) -> ParameterScale;
+
+    /// The number of actions the policy was built for.
+    fn num_actions(&self) -> usize;
+
+    /// The number of states, for policies that keep a table per state
+    /// (VDBE-Softmax's ε(s)); `None` for the others, which serve any.
+    fn num_states(&self) -> Option<usize> {
+        None
+    }
 
     /// Chooses an action in `state` from its action values.
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], state: usize, parameter: f64, rng: &mut R) -> usize;

@@ -22,7 +22,8 @@ pub struct Softmax {
 }
 
 impl Softmax {
-    /// Softmax over `num_actions` actions.
+    /// Softmax over `num_actions` actions. A learner refuses it unless
+    /// `num_actions` is its agent's.
     pub fn new(num_actions: usize) -> Self {
         Self { weights: vec![0.0; num_actions] }
     }
@@ -31,6 +32,10 @@ impl Softmax {
 impl Policy for Softmax {
     fn scale(&self) -> ParameterScale {
         ParameterScale::Log
+    }
+
+    fn num_actions(&self) -> usize {
+        self.weights.len()
     }
 
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], _state: usize, temperature: f64, rng: &mut R) -> usize {

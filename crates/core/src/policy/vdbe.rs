@@ -2,8 +2,9 @@
 
 use rand::Rng;
 
-use super::max_boltzmann::{max_boltzmann_probabilities, select_max_boltzmann};
+use super::max_boltzmann::{check_temperature, max_boltzmann_probabilities, select_max_boltzmann};
 use super::{ParameterScale, Policy};
+use crate::error::{ParameterError, check_count};
 
 /// Max-Boltzmann with a per-state exploration rate ε(s) that follows the size
 /// of recent value changes: large changes (uncertain knowledge) push ε(s)
@@ -12,10 +13,12 @@ use super::{ParameterScale, Policy};
 ///
 /// ```
 /// use rec_lambda::policy::{Policy, VdbeSoftmax};
-/// let mut policy = VdbeSoftmax::new(3, 4, 1.0);
+/// let mut policy = VdbeSoftmax::new(3, 4, 1.0)?;
 /// assert_eq!(policy.epsilon(0), 1.0); // ε(s) starts at 1
 /// policy.observe_value_change(0, 0.0, 1.0); // no change: ε moves towards 0
 /// assert_eq!(policy.epsilon(0), 0.75); // 1 + ¼·(1 − e⁰ − 1)
+/// assert!(VdbeSoftmax::new(25, 4, -1.0).is_err()); // the temperature must be > 0
+/// # Ok::<(), rec_lambda::ParameterError>(())
 /// ```
 #[derive(Debug, Clone)]
 pub struct VdbeSoftmax {
@@ -29,15 +32,25 @@ impl VdbeSoftmax {
     /// Temperature of the exploring Boltzmann actions (the paper: 1).
     pub const DEFAULT_TEMPERATURE: f64 = 1.0;
 
-    /// VDBE-Softmax for `num_states` states and `num_actions` actions;
+    /// VDBE-Softmax for `num_states` ≥ 1 states and `num_actions` ≥ 1
+    /// actions, its exploring actions at a finite `temperature` > 0 (named
+    /// `boltzmann_temperature` in errors, as in experiment files);
     /// δ = 1/|A(s)| (Section 3.1), ε(s) = 1 everywhere.
-    pub fn new(num_states: usize, num_actions: usize, temperature: f64) -> Self {
-        Self {
+    pub fn new(num_states: usize, num_actions: usize, temperature: f64) -> Result<Self, ParameterError> {
+        check_count("num_states", num_states)?;
+        check_count("num_actions", num_actions)?;
+        let temperature = check_temperature(temperature)?;
+        Ok(Self {
             epsilon: vec![1.0; num_states],
             delta: 1.0 / num_actions as f64,
             temperature,
             weights: vec![0.0; num_actions],
-        }
+        })
+    }
+
+    /// The temperature of the exploring actions.
+    pub fn temperature(&self) -> f64 {
+        self.temperature
     }
 
     /// The exploration rate ε(s).
@@ -54,6 +67,14 @@ impl VdbeSoftmax {
 impl Policy for VdbeSoftmax {
     fn scale(&self) -> ParameterScale {
         ParameterScale::Log
+    }
+
+    fn num_actions(&self) -> usize {
+        self.weights.len()
+    }
+
+    fn num_states(&self) -> Option<usize> {
+        Some(self.epsilon.len())
     }
 
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], state: usize, _sensitivity: f64, rng: &mut R) -> usize {
