@@ -198,3 +198,223 @@ fn other_bad_input_is_rejected_with_the_setting_named() {
     assert_rejected(SMALL, &["--set", "lambda"], "section.key=value");
     assert_rejected("name = \"x\"\n[agent\n", &[], "TOML");
 }
+
+/// Every file and directory under `dir`, relative to it, sorted.
+fn tree(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut found = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(here) = stack.pop() {
+        for entry in fs::read_dir(&here).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                stack.push(path.clone());
+            }
+            found.push(path.strip_prefix(dir).unwrap().to_path_buf());
+        }
+    }
+    found.sort();
+    found
+}
+
+/// A one-cell experiment of one short run.
+const TINY: &str = r#"
+name = "tiny"
+environment.kind = "crawler"
+agent = { alpha = 1.0, gamma = 0.95, lambda = 0.9 }
+exploration = { policy = "egreedy", control = "rec-local" }
+run = { runs = 1, steps = 100 }
+"#;
+
+#[test]
+fn too_many_threads_are_refused_with_the_limit() {
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    let limit = (8 * cores).to_string();
+    assert_rejected(TINY, &["--threads", "100000"], "--threads 100000: use at most");
+    assert_rejected(TINY, &["--threads", "100000"], &limit);
+    let too_many = (8 * cores + 1).to_string();
+    assert_rejected(TINY, &["--threads", &too_many], "the results are the same for any count");
+    let dir = TempDir::new().unwrap();
+    let file = write_experiment(&dir, TINY);
+    let out = dir.path().join("out");
+    rec_lambda()
+        .args(["run", file.to_str().unwrap(), "--threads", &limit, "--out", out.to_str().unwrap()])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains(format!("on {limit} threads")));
+}
+
+#[test]
+fn a_seed_beyond_the_largest_names_the_largest() {
+    // clap refuses it (exit code 2) before anything is read or written.
+    for flag in ["--seed", "--runs"] {
+        let dir = TempDir::new().unwrap();
+        let file = write_experiment(&dir, TINY);
+        let out = dir.path().join("out");
+        rec_lambda()
+            .args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), flag, "18446744073709551615"])
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains("9223372036854775807").and(predicate::str::contains(flag)));
+        assert!(!out.exists());
+    }
+    let dir = TempDir::new().unwrap();
+    rec_lambda()
+        .args(["reproduce", "fig2", "--quick", "--seed", "9223372036854775808", "--out"])
+        .arg(dir.path())
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("9223372036854775807"));
+    assert!(tree(dir.path()).is_empty());
+    // The largest seed itself is a seed.
+    let file = write_experiment(&dir, TINY);
+    let out = dir.path().join("out");
+    rec_lambda()
+        .args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--seed", "9223372036854775807"])
+        .assert()
+        .success();
+    let manifest: serde_json::Value = serde_json::from_str(&read(&out.join("manifest.json"))).unwrap();
+    assert_eq!(manifest["seed"], 9223372036854775807_u64);
+}
+
+#[test]
+fn counts_are_described_as_what_is_allowed() {
+    let keys = rec_lambda().arg("keys").assert().success().get_output().stdout.clone();
+    let keys = String::from_utf8(keys).unwrap();
+    for key in ["run.runs", "run.steps", "run.episodes", "run.max_episode_steps", "run.curve_bin"] {
+        assert!(keys.contains(&format!("| `{key}` | an integer ≥ 1 |")), "{key}");
+    }
+    assert_rejected(TINY, &["--set", "run.runs=0"], "`run.runs` = 0 is not allowed: use an integer ≥ 1");
+    assert_rejected(TINY, &["--set", "run.steps=0"], "`run.steps` = 0 is not allowed: use an integer ≥ 1");
+}
+
+#[test]
+fn a_name_must_be_one_safe_path_component() {
+    for bad in ["../../etc", "", "a/b", ".hidden", "..", "a b", "/abs"] {
+        let dir = TempDir::new().unwrap();
+        let here = dir.path().join("a/b");
+        fs::create_dir_all(&here).unwrap();
+        let file = write_experiment(&dir, TINY);
+        rec_lambda()
+            .current_dir(&here)
+            .args(["run", file.to_str().unwrap(), "--set", &format!("name={bad:?}")])
+            .assert()
+            .failure()
+            .stderr(
+                predicate::str::contains(format!("`name` = {bad:?} is not allowed"))
+                    .and(predicate::str::contains("letters, digits"))
+                    .and(predicate::str::contains("--out")),
+            );
+        assert_eq!(tree(dir.path()), [Path::new("a"), Path::new("a/b"), Path::new("experiment.toml")], "{bad:?}");
+    }
+}
+
+/// Runs TINY's two shards (a 2-cell sweep) into `dir/sh1` and `dir/sh2`.
+fn two_shards(dir: &TempDir) -> (std::path::PathBuf, [std::path::PathBuf; 2]) {
+    let file = write_experiment(dir, &TINY.replace("lambda = 0.9", "lambda = [0.0, 0.9]"));
+    let shards = [dir.path().join("sh1"), dir.path().join("sh2")];
+    for (i, shard) in shards.iter().enumerate() {
+        rec_lambda()
+            .args(["run", file.to_str().unwrap(), "--shard", &format!("{}/2", i + 1), "--out"])
+            .arg(shard)
+            .assert()
+            .success();
+    }
+    (file, shards)
+}
+
+#[test]
+fn merge_refuses_a_shard_given_twice_and_an_output_among_its_inputs() {
+    let dir = TempDir::new().unwrap();
+    let (_, [sh1, sh2]) = two_shards(&dir);
+    let before = tree(dir.path());
+    let merged = dir.path().join("merged");
+    rec_lambda()
+        .arg("merge")
+        .args([&sh1, &sh1, &sh2])
+        .arg("--out")
+        .arg(&merged)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("sh1 is given twice: give each shard's directory once"));
+    // The same directory under another name.
+    rec_lambda()
+        .current_dir(dir.path())
+        .args(["merge", "sh1", "./sh1/", "sh2", "--out", "merged"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("./sh1/ is given twice (also as sh1)"));
+    rec_lambda()
+        .arg("merge")
+        .args([&sh1, &sh2])
+        .arg("--out")
+        .arg(&sh2)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("is one of the shard directories being merged"));
+    assert_eq!(tree(dir.path()), before, "nothing written");
+    rec_lambda()
+        .arg("merge")
+        .args([&sh1, &sh2])
+        .arg("--out")
+        .arg(&merged)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("tiny: merged 2 shards (2 cells x 1 run) -> "));
+}
+
+#[test]
+fn a_shard_is_refused_in_another_shards_directory_unless_forced() {
+    let dir = TempDir::new().unwrap();
+    let (file, [sh1, _]) = two_shards(&dir);
+    let before = fs::read(sh1.join("parts/config.json")).unwrap();
+    let parts = tree(&sh1);
+    let shard_2_into_1 = || {
+        let mut command = rec_lambda();
+        command.args(["run", file.to_str().unwrap(), "--shard", "2/2", "--out"]).arg(&sh1);
+        command
+    };
+    shard_2_into_1().assert().failure().stderr(
+        predicate::str::contains("holds shard 1/2 of this experiment, not 2/2")
+            .and(predicate::str::contains("--force")),
+    );
+    assert_eq!(fs::read(sh1.join("parts/config.json")).unwrap(), before);
+    assert_eq!(tree(&sh1), parts, "nothing written");
+    // Its own shard resumes; --force discards the other's parts.
+    rec_lambda()
+        .args(["run", file.to_str().unwrap(), "--shard", "1/2", "--out"])
+        .arg(&sh1)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("1 work item (1 already done)"));
+    shard_2_into_1().arg("--force").assert().success();
+}
+
+#[test]
+fn counts_of_one_are_singular() {
+    let dir = TempDir::new().unwrap();
+    let file = write_experiment(&dir, TINY);
+    let out = dir.path().join("out");
+    rec_lambda()
+        .args(["run", file.to_str().unwrap(), "--threads", "1", "--out", out.to_str().unwrap()])
+        .assert()
+        .success()
+        .stdout(
+            predicate::str::contains("tiny: 1 cell x 1 run, 100 agent steps in ")
+                .and(predicate::str::contains(" on 1 thread) -> ")),
+        );
+    let shard = dir.path().join("shard");
+    rec_lambda()
+        .args(["run", file.to_str().unwrap(), "--shard", "1/1", "--out", shard.to_str().unwrap()])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("tiny shard 1/1: 1 work item (0 already done)"));
+    let merged = dir.path().join("merged");
+    rec_lambda()
+        .arg("merge")
+        .arg(&shard)
+        .arg("--out")
+        .arg(&merged)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("tiny: merged 1 shard (1 cell x 1 run) -> "));
+}

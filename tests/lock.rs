@@ -91,10 +91,11 @@ fn the_lock_is_released_when_a_run_ends() {
     let out = dir.path().join("out");
     let small = ["run", "experiments/crawler.toml", "--runs", "1", "--set", "run.steps=10", "--out"];
     rec_lambda().args(small).arg(&out).assert().success();
-    // Again, and a merge into the same directory: each finds it free.
+    // Again, a merge reading it, and a run after the merge: each finds it
+    // free. (A merge may not write into one of its inputs.)
     rec_lambda().args(small).arg(&out).assert().success().stdout(predicate::str::contains("168 cells resumed"));
     let copy = dir.path().join("copy");
     rec_lambda().arg("merge").arg(&out).arg("--out").arg(&copy).assert().success();
-    rec_lambda().arg("merge").arg(&out).arg("--out").arg(&out).assert().success();
+    rec_lambda().args(small).arg(&out).assert().success().stdout(predicate::str::contains("168 cells resumed"));
     assert_same_results(&out, &copy);
 }

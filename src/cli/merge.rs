@@ -8,6 +8,7 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::Args;
 
+use super::plural;
 use rec_lambda_sweep::driver;
 
 #[derive(Args)]
@@ -25,11 +26,11 @@ pub fn merge(args: &MergeArgs) -> Result<()> {
     let report = driver::merge(&args.dirs, &args.out)?;
     let experiment = &report.experiment;
     println!(
-        "{}: merged {} shards ({} cells x {} runs) -> {}",
+        "{}: merged {} ({} x {}) -> {}",
         experiment.name,
-        report.inputs,
-        experiment.cells.len(),
-        experiment.runs,
+        plural(report.inputs, "shard"),
+        plural(experiment.cells.len(), "cell"),
+        plural(experiment.runs, "run"),
         args.out.display()
     );
     Ok(())

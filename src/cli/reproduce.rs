@@ -12,7 +12,7 @@ use rec_lambda_report::plot::LineFigure;
 use rec_lambda_report::results::ResultsTable;
 use rec_lambda_sweep::config::{Experiment, Override};
 
-use super::run::{Options, execute, thread_count};
+use super::run::{MAX_INTEGER, Options, execute, thread_count};
 
 /// The shipped experiment files, compiled in so `reproduce` works from any directory.
 const FIG2_TOML: &str = include_str!("../../experiments/crawler.toml");
@@ -42,8 +42,8 @@ pub struct ReproduceArgs {
     /// Worker threads [default: all cores].
     #[arg(long)]
     threads: Option<usize>,
-    /// Experiment seed (overrides run.seed of every experiment).
-    #[arg(long)]
+    /// Experiment seed, 0 to 9223372036854775807 (overrides run.seed of every experiment).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(..=MAX_INTEGER))]
     seed: Option<u64>,
 }
 

@@ -10,6 +10,7 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
+use super::plural;
 use rec_lambda_sweep::config::{Experiment, Override};
 pub use rec_lambda_sweep::driver::Shard;
 use rec_lambda_sweep::driver::{self, Progress, RunOptions, RunReport};
@@ -19,10 +20,10 @@ pub struct RunArgs {
     /// The experiment file (TOML), e.g. experiments/crawler.toml.
     pub file: PathBuf,
     /// Runs per cell (overrides run.runs).
-    #[arg(long)]
+    #[arg(long, value_parser = clap::value_parser!(u64).range(..=MAX_INTEGER))]
     runs: Option<u64>,
-    /// Experiment seed (overrides run.seed).
-    #[arg(long)]
+    /// Experiment seed, 0 to 9223372036854775807 (overrides run.seed).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(..=MAX_INTEGER))]
     seed: Option<u64>,
     /// Worker threads [default: all cores]. Results do not depend on it.
     #[arg(long)]
@@ -54,6 +55,15 @@ pub struct Options {
     pub force: bool,
 }
 
+/// The largest `--runs` and `--seed`: TOML's largest integer, 2⁶³ − 1, as
+/// experiment files (and the configuration stored for resuming) hold them.
+pub const MAX_INTEGER: u64 = i64::MAX as u64;
+
+/// `--threads` may be at most this many times the cores: more only add
+/// overhead (the results do not depend on the count), thousands take longer
+/// to start than the work.
+pub const MAX_THREADS_PER_CORE: usize = 8;
+
 /// Reads and validates an experiment file with the command-line overrides.
 pub fn load(file: &Path, runs: Option<u64>, seed: Option<u64>, sets: &[String]) -> Result<Experiment> {
     let text = std::fs::read_to_string(file).with_context(|| format!("cannot read {}", file.display()))?;
@@ -66,7 +76,9 @@ pub fn parse(text: &str, origin: &str, runs: Option<u64>, seed: Option<u64>, set
     let flags = [("run.runs", runs), ("run.seed", seed)];
     for (key, value) in flags {
         if let Some(value) = value {
-            let value = i64::try_from(value).with_context(|| format!("{key} = {value} is too large"))?;
+            let Ok(value) = i64::try_from(value) else {
+                bail!("{key} = {value} is too large: the largest is {MAX_INTEGER} (2^63 - 1)");
+            };
             overrides.push(Override { key: key.into(), value: toml::Value::Integer(value) });
         }
     }
@@ -84,12 +96,19 @@ pub fn run(args: &RunArgs) -> Result<()> {
     Ok(())
 }
 
-/// `--threads`, or every core.
+/// `--threads` (from 1 to [`MAX_THREADS_PER_CORE`] × the cores), or every core.
 pub fn thread_count(threads: Option<usize>) -> Result<usize> {
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    let most = MAX_THREADS_PER_CORE * cores;
     match threads {
         Some(0) => bail!("--threads 0: use at least 1 thread"),
+        Some(n) if n > most => bail!(
+            "--threads {n}: use at most {most} ({MAX_THREADS_PER_CORE} x the {} here); more threads than cores \
+             only add overhead, and the results are the same for any count",
+            plural(cores, "core")
+        ),
         Some(n) => Ok(n),
-        None => Ok(std::thread::available_parallelism().map_or(1, usize::from)),
+        None => Ok(cores),
     }
 }
 
@@ -119,10 +138,10 @@ pub fn execute_options(experiment: &Experiment, options: &RunOptions) -> Result<
     };
     if let Some(shard) = options.shard {
         println!(
-            "{} shard {shard}: {} work items ({} already done), {} agent steps in {:.2} s -> {}; \
+            "{} shard {shard}: {} ({} already done), {} agent steps in {:.2} s -> {}; \
              combine with rec-lambda merge",
             experiment.name,
-            report.items,
+            plural(report.items, "work item"),
             report.resumed,
             timing.agent_steps,
             timing.wall_time_seconds,
@@ -134,15 +153,15 @@ pub fn execute_options(experiment: &Experiment, options: &RunOptions) -> Result<
         return Ok(report);
     }
     println!(
-        "{}: {} cells x {} runs, {} agent steps in {:.2} s ({:.1} M steps/s on {} threads){} -> {}",
+        "{}: {} x {}, {} agent steps in {:.2} s ({:.1} M steps/s on {}){} -> {}",
         experiment.name,
-        experiment.cells.len(),
-        experiment.runs,
+        plural(experiment.cells.len(), "cell"),
+        plural(experiment.runs, "run"),
         timing.agent_steps,
         timing.wall_time_seconds,
         timing.agent_steps_per_second / 1e6,
-        timing.threads,
-        if report.resumed > 0 { format!(", {} cells resumed", report.resumed) } else { String::new() },
+        plural(timing.threads, "thread"),
+        if report.resumed > 0 { format!(", {} resumed", plural(report.resumed, "cell")) } else { String::new() },
         out.display()
     );
     if options.save_q {

@@ -17,7 +17,7 @@ pub const NAME: Setting = Setting {
     ty: SettingType::Text,
     sweepable: false,
     default: "required",
-    doc: "Experiment name; the default output directory is results/<name>/.",
+    doc: "Experiment name: letters, digits, -, _ and . (not first); the default output directory is results/<name>/.",
     read_by: "",
 };
 

@@ -227,6 +227,17 @@ pub struct Experiment {
     pub settings: toml::Table,
 }
 
+/// What `name` may be: it names the output directory `results/<name>/`.
+const SAFE_NAME: &str = "a name of 1 to 100 letters, digits, `-`, `_` and `.` that does not start with `.`: it \
+                         names the directory results/<name>/ (use --out to write elsewhere)";
+
+/// One path component of safe characters: no separator, no `..`, not hidden.
+fn is_safe_name(name: &str) -> bool {
+    (1..=100).contains(&name.len())
+        && !name.starts_with('.')
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
+}
+
 /// Output columns every experiment has, in order.
 const BASE_COLUMNS: [&Setting; 6] =
     [&ENVIRONMENT_KIND, &EXPLORATION_POLICY, &EXPLORATION_CONTROL, &AGENT_ALPHA, &AGENT_LAMBDA, &AGENT_GAMMA];
@@ -258,6 +269,9 @@ impl Experiment {
         let single = |setting: &Setting| axes.iter().find(|(s, _)| s.path == setting.path).map(|(_, a)| &a.values[0]);
         let name = single(&NAME).ok_or(ConfigError::Missing { key: NAME.path.into() })?;
         let name = name.as_str().expect("checked as text").to_string();
+        if !is_safe_name(&name) {
+            return Err(ConfigError::invalid(NAME.path, &format!("{name:?}"), SAFE_NAME));
+        }
         let runs = single(&RUNS).ok_or(ConfigError::Missing { key: RUNS.path.into() })?;
         let runs = keys::as_u64(RUNS.path, runs)?;
         let seed = single(&SEED).map_or(Ok(keys::DEFAULT_SEED), |v| keys::as_u64(SEED.path, v))?;

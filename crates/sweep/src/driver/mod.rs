@@ -331,6 +331,26 @@ pub enum DriverError {
         #[source]
         source: serde_json::Error,
     },
+    /// [`merge`] was given one directory twice.
+    #[error(
+        "{dir} is given twice{}: give each shard's directory once",
+        if first == dir { String::new() } else { format!(" (also as {})", first.display()) }
+    )]
+    DuplicateInput {
+        /// The directory, as given the second time.
+        dir: PathBuf,
+        /// As given the first time.
+        first: PathBuf,
+    },
+    /// [`merge`]'s output directory is one of its inputs.
+    #[error(
+        "the output directory {out} is one of the shard directories being merged: write the merged results to \
+         another one"
+    )]
+    OutputIsInput {
+        /// The output directory.
+        out: PathBuf,
+    },
     /// [`merge`] was given no directories.
     #[error("nothing to merge: give the output directories of the shards")]
     NoInputs,
@@ -412,7 +432,7 @@ pub fn run(experiment: &Experiment, options: &RunOptions, progress: &dyn Progres
     let out = options.out.as_path();
     let _lock = DirLock::exclusive(out)?;
     let shards = options.shard.map_or(1, |s| s.count);
-    let store = PartStore::open(out, experiment, shards, options.force)?;
+    let store = PartStore::open_shard(out, experiment, shards, options.shard.map(|s| s.index), options.force)?;
     // Saved tables always belong to the parts beside them: another
     // configuration's (left by --force) go, asked for tables or not.
     let tables = if options.save_q {
@@ -533,10 +553,12 @@ fn finish_item(
 /// `timing.json` in `out`: exactly the result files one machine writes.
 ///
 /// Refuses, naming the directory, shards of different experiments or of
-/// another version of rec-lambda, and a shard still being written by a run;
-/// refuses, naming the shard, a missing shard. `out` is only created (and
+/// another version of rec-lambda, a shard still being written by a run, a
+/// directory given twice and an `out` that is one of the inputs; refuses,
+/// naming the shard, a missing shard. `out` is only created (and
 /// locked) once the shards are known to be complete.
 pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, DriverError> {
+    check_merge_dirs(inputs, out)?;
     let mut first: Option<(&PathBuf, PartsConfig)> = None;
     let mut all = Vec::new();
     let mut shard_tables = Vec::new();
@@ -596,4 +618,26 @@ fn write_result_files(
 ) -> Result<(), DriverError> {
     write_results(out, experiment, stats)?;
     timing.write(out)
+}
+
+/// Refuses a directory given twice to [`merge`], and an output directory
+/// that is one of the inputs, comparing the directories themselves (`a` and
+/// `./a` are one).
+fn check_merge_dirs(inputs: &[PathBuf], out: &Path) -> Result<(), DriverError> {
+    // A directory that does not exist is refused later, by name.
+    let real = |dir: &Path| std::fs::canonicalize(dir).ok();
+    let mut seen: Vec<(PathBuf, &PathBuf)> = Vec::new();
+    for dir in inputs {
+        let Some(path) = real(dir) else { continue };
+        if let Some((_, first)) = seen.iter().find(|(p, _)| *p == path) {
+            return Err(DriverError::DuplicateInput { dir: dir.clone(), first: (*first).clone() });
+        }
+        seen.push((path, dir));
+    }
+    if let Some(out_path) = real(out)
+        && seen.iter().any(|(p, _)| *p == out_path)
+    {
+        return Err(DriverError::OutputIsInput { out: out.into() });
+    }
+    Ok(())
 }

@@ -104,6 +104,11 @@ pub struct PartsConfig {
     pub experiment: String,
     /// How many shards the work is split into.
     pub shards: usize,
+    /// Which of them (1-based) the directory holds, for a shard's directory
+    /// (`None` without shards, and in directories written before it was
+    /// recorded).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<usize>,
     /// The version of rec-lambda that wrote the parts (`None` in directories
     /// written before it was recorded).
     #[serde(default)]
@@ -128,6 +133,21 @@ pub enum PartsError {
         found: usize,
         /// This invocation's shard count.
         expected: usize,
+    },
+    /// The directory holds another shard of this experiment.
+    #[error(
+        "{dir} holds shard {found}/{shards} of this experiment, not {expected}/{shards}; \
+         give each shard its own --out, or use --force to discard it"
+    )]
+    OtherShard {
+        /// The output directory.
+        dir: PathBuf,
+        /// The shard found there.
+        found: usize,
+        /// This invocation's shard.
+        expected: usize,
+        /// The shard count.
+        shards: usize,
     },
     /// The directory holds results of another configuration.
     #[error(
@@ -250,6 +270,20 @@ impl PartStore {
     /// Two processes must not open the same directory at once: the sweep
     /// driver holds [`crate::driver::DirLock`] on `out` while it works.
     pub fn open(out: &Path, experiment: &Experiment, shards: usize, force: bool) -> Result<Self, PartsError> {
+        Self::open_shard(out, experiment, shards, None, force)
+    }
+
+    /// [`open`](Self::open) for shard `shard` (1-based) of `shards`, which
+    /// `parts/config.json` records: the parts of another shard of the same
+    /// experiment are refused too ([`PartsError::OtherShard`]), or with
+    /// `force` deleted.
+    pub fn open_shard(
+        out: &Path,
+        experiment: &Experiment,
+        shards: usize,
+        shard: Option<usize>,
+        force: bool,
+    ) -> Result<Self, PartsError> {
         let dir = out.join("parts");
         let config_hash = config_hash(experiment);
         let config_file = dir.join("config.json");
@@ -268,6 +302,10 @@ impl PartStore {
                 })
             } else if found.shards != shards {
                 Some(PartsError::OtherSharding { dir: out.into(), found: found.shards, expected: shards })
+            } else if let (Some(found), Some(expected)) = (found.shard, shard)
+                && found != expected
+            {
+                Some(PartsError::OtherShard { dir: out.into(), found, expected, shards })
             } else {
                 None
             };
@@ -282,6 +320,7 @@ impl PartStore {
             config_hash,
             experiment: toml::to_string(&experiment.settings).expect("settings came from TOML"),
             shards,
+            shard,
             crate_version: Some(CRATE_VERSION.into()),
         };
         let json = serde_json::to_vec_pretty(&config).expect("the config serialises");
@@ -453,6 +492,18 @@ mod tests {
         let unreadable = store.load(item).unwrap_err();
         assert!(matches!(unreadable, PartsError::Read { .. }), "{unreadable:?}");
         assert!(unreadable.source().unwrap().is::<std::io::Error>());
+    }
+
+    #[test]
+    fn another_shard_of_the_experiment_is_refused_unless_forced() {
+        let out = tempfile::tempdir().unwrap();
+        let experiment = experiment();
+        PartStore::open_shard(out.path(), &experiment, 2, Some(1), false).unwrap();
+        PartStore::open_shard(out.path(), &experiment, 2, Some(1), false).unwrap(); // its own: resumes
+        let refused = PartStore::open_shard(out.path(), &experiment, 2, Some(2), false).unwrap_err();
+        assert!(matches!(refused, PartsError::OtherShard { found: 1, expected: 2, shards: 2, .. }), "{refused:?}");
+        PartStore::open_shard(out.path(), &experiment, 2, Some(2), true).unwrap();
+        assert_eq!(read_config(&out.path().join("parts/config.json")).unwrap().unwrap().shard, Some(2));
     }
 
     #[test]
