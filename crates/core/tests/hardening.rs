@@ -321,10 +321,10 @@ fn poisoned_run<P: Policy, C: ExplorationControl>(
     steps: u64,
 ) -> Result<(), NumericalError> {
     let mut env = Poisoned { state: 0, t: 0, after: 50, poison };
-    let agent = QLambda::new(5, 3, QLambdaParams::new(0.5, 0.9, 0.9).unwrap());
-    let mut learner = Learner::new(agent, policy, control);
+    let agent = QLambda::new(5, 3, QLambdaParams::new(0.5, 0.9, 0.9).unwrap()).unwrap();
+    let mut learner = Learner::new(agent, policy, control).unwrap();
     let mut rng = run_rng(1, 2, 3);
-    learner.run_continuing(&mut env, steps, &mut rng, |_, _| {});
+    learner.run_continuing(&mut env, steps, &mut rng, |_, _| {}).unwrap();
     check_learner(&learner, 7)
 }
 
@@ -347,12 +347,22 @@ fn every_policy_and_control(poison: f64, steps: u64) -> Vec<(String, Result<(), 
         ),
         (
             "mbe rec-global".into(),
-            poisoned_run(MaxBoltzmann::new(3, 1.0), RecGlobal::new(ParameterScale::Linear, linear), poison, steps),
+            poisoned_run(
+                MaxBoltzmann::new(3, 1.0).unwrap(),
+                RecGlobal::new(ParameterScale::Linear, linear),
+                poison,
+                steps,
+            ),
         ),
-        ("vdbe fixed".into(), poisoned_run(VdbeSoftmax::new(5, 3, 1.0), Fixed::new(1.0), poison, steps)),
+        ("vdbe fixed".into(), poisoned_run(VdbeSoftmax::new(5, 3, 1.0).unwrap(), Fixed::new(1.0), poison, steps)),
         (
             "vdbe rec-local".into(),
-            poisoned_run(VdbeSoftmax::new(5, 3, 1.0), RecLocal::new(5, ParameterScale::Log, log), poison, steps),
+            poisoned_run(
+                VdbeSoftmax::new(5, 3, 1.0).unwrap(),
+                RecLocal::new(5, ParameterScale::Log, log),
+                poison,
+                steps,
+            ),
         ),
     ]
 }

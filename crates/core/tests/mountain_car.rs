@@ -443,7 +443,7 @@ fn best_plans_reach_each_goal() {
     // Actions 0 (full left) and 4 (full right). The quickest bang-bang plans
     // with up to three switches (searched exhaustively, each phase 0-89
     // steps): right goal: right 13, left 39, right to the flag: 102 steps,
-    // return −102 + 100 = −2, the the model document's "≈ −2, ≈ 100 steps".
+    // return −102 + 100 = −2, the model document's "≈ −2, ≈ 100 steps".
     let right_plan = |t: usize| match t {
         0..13 => 4,
         13..52 => 0,
@@ -662,11 +662,12 @@ fn tabular_two_goal_task_runs_under_q_lambda() {
 
     let mut rng = rng();
     let mut task = Tabular::grid(TwoGoalMountainCar::default(), &MOUNTAIN_CAR_BINS).unwrap();
-    let agent = QLambda::new(task.num_states(), task.num_actions(), QLambdaParams::new(0.5, 1.0, 0.9).unwrap());
-    let mut learner = Learner::new(agent, EpsilonGreedy::new(5), Fixed::new(0.1));
+    let agent =
+        QLambda::new(task.num_states(), task.num_actions(), QLambdaParams::new(0.5, 1.0, 0.9).unwrap()).unwrap();
+    let mut learner = Learner::new(agent, EpsilonGreedy::new(5), Fixed::new(0.1)).unwrap();
     let mut goals = 0;
     for _ in 0..20 {
-        let episode = learner.run_episode(&mut task, TwoGoalMountainCar::DEFAULT_MAX_STEPS, &mut rng);
+        let episode = learner.run_episode(&mut task, TwoGoalMountainCar::DEFAULT_MAX_STEPS, &mut rng).unwrap();
         assert!(episode.length <= TwoGoalMountainCar::DEFAULT_MAX_STEPS);
         if let EpisodeEnd::Goal(g) = episode.end {
             assert!(g < 2);

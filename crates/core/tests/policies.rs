@@ -65,7 +65,7 @@ fn softmax_eq5_by_hand() {
 ///   π = 0.4·Boltzmann + 0.6·[0, 1, 0] = [0.036012229, 0.866096382, 0.097891388]
 #[test]
 fn max_boltzmann_scaled_by_hand() {
-    let p = MaxBoltzmann::new(3, 1.0);
+    let p = MaxBoltzmann::new(3, 1.0).unwrap();
     assert_eq!(p.scale(), ParameterScale::Linear);
     let s = 1.0 / E + E + 1.0;
     let boltz = [1.0 / E / s, E / s, 1.0 / s];
@@ -83,7 +83,7 @@ fn max_boltzmann_scaled_by_hand() {
 ///   π = [0.074529489, 0.802592156, 0.122878354]
 #[test]
 fn max_boltzmann_temperature_is_used() {
-    let p = MaxBoltzmann::new(3, 2.0);
+    let p = MaxBoltzmann::new(3, 2.0).unwrap();
     let want = [0.07452948929033903, 0.8025921564222617, 0.12287835428739938];
     assert_probs(&probs(&p, &[-3.0, 5.0, 1.0], 0, 0.4), &want, 1e-12, "MBE τ = 2");
 }
@@ -95,14 +95,14 @@ fn max_boltzmann_temperature_is_used() {
 /// And max == min: Q = [7, 7, 7, 7] → all equally likely (no 0/0).
 #[test]
 fn max_boltzmann_ties_and_max_equals_min() {
-    let p = MaxBoltzmann::new(3, 1.0);
+    let p = MaxBoltzmann::new(3, 1.0).unwrap();
     let want = [0.4841552654167406, 0.4841552654167406, 0.03168946916651882];
     assert_probs(&probs(&p, &[2.0, 2.0, -2.0], 0, 0.5), &want, 1e-12, "MBE ties");
-    let p4 = MaxBoltzmann::new(4, 1.0);
+    let p4 = MaxBoltzmann::new(4, 1.0).unwrap();
     for eps in [0.0, 0.3, 1.0] {
         assert_probs(&probs(&p4, &[7.0; 4], 0, eps), &[0.25; 4], 1e-15, "MBE max == min");
     }
-    let v4 = VdbeSoftmax::new(1, 4, 1.0);
+    let v4 = VdbeSoftmax::new(1, 4, 1.0).unwrap();
     assert_probs(&probs(&v4, &[-1.5; 4], 0, 1.0), &[0.25; 4], 1e-15, "VDBE max == min");
 }
 
@@ -114,7 +114,7 @@ fn max_boltzmann_ties_and_max_equals_min() {
 ///   = [0.060020382, 0.776827304, 0.163152314]
 #[test]
 fn vdbe_softmax_uses_per_state_epsilon() {
-    let mut p = VdbeSoftmax::new(3, 3, 1.0);
+    let mut p = VdbeSoftmax::new(3, 3, 1.0).unwrap();
     assert_eq!(p.scale(), ParameterScale::Log);
     let q = [-3.0, 5.0, 1.0];
     let boltz = [0.09003057317038046, 0.6652409557748219, 0.24472847105479767];
@@ -144,7 +144,7 @@ fn vdbe_softmax_uses_per_state_epsilon() {
 /// State 1 is untouched (ε = 1).
 #[test]
 fn vdbe_eq7_through_observe_value_change() {
-    let mut p = VdbeSoftmax::new(2, 4, 1.0);
+    let mut p = VdbeSoftmax::new(2, 4, 1.0).unwrap();
     assert_eq!(p.epsilons(), &[1.0, 1.0]);
     p.observe_value_change(0, -0.6, 0.3);
     assert!((p.epsilon(0) - 0.9661661791908468).abs() < 1e-12, "ε(0) = {}", p.epsilon(0));
@@ -169,14 +169,14 @@ fn vdbe_eq7_through_observe_value_change() {
 ///   ε(2) stays 1.
 #[test]
 fn vdbe_eq7_through_a_q_lambda_greedy_step_with_two_traces() {
-    let mut agent = QLambda::new(3, 2, QLambdaParams::new(0.5, 0.5, 0.75).unwrap());
-    let mut p = VdbeSoftmax::new(3, 2, 1.0);
+    let mut agent = QLambda::new(3, 2, QLambdaParams::new(0.5, 0.5, 0.75).unwrap()).unwrap();
+    let mut p = VdbeSoftmax::new(3, 2, 1.0).unwrap();
     let phi = 0.25;
     let t1 = Transition { state: 0, action: 0, reward: 1.0, next_state: 1, terminal: false };
-    agent.learn(&t1, |s, c| p.observe_value_change(s, c, phi));
+    agent.learn(&t1, 0.75, 0.5, |s, c| p.observe_value_change(s, c, phi));
     assert!((p.epsilon(0) - 0.9323323583816936).abs() < 1e-12, "ε(0) = {}", p.epsilon(0));
     let t2 = Transition { state: 1, action: 1, reward: 2.0, next_state: 2, terminal: false };
-    agent.learn(&t2, |s, c| p.observe_value_change(s, c, phi));
+    agent.learn(&t2, 0.75, 0.5, |s, c| p.observe_value_change(s, c, phi));
     assert!((p.epsilon(0) - 0.854601099116632).abs() < 1e-12, "ε(0) = {}", p.epsilon(0));
     assert!((p.epsilon(1) - 0.9908421805556329).abs() < 1e-12, "ε(1) = {}", p.epsilon(1));
     assert_eq!(p.epsilon(2), 1.0);
@@ -216,15 +216,18 @@ impl Environment for AlwaysOne {
 ///   entry (1,·) e = 1: change 0.5: ε(1) = 1 − 0.5·e⁻¹ = 0.816060279
 #[test]
 fn vdbe_eq7_through_the_learner_uses_the_step_parameter_as_phi() {
-    let agent = QLambda::new(2, 2, QLambdaParams::new(0.5, 0.8, 0.5).unwrap());
-    let mut learner = Learner::new(agent, VdbeSoftmax::new(2, 2, 1.0), Fixed::new(0.5));
+    let agent = QLambda::new(2, 2, QLambdaParams::new(0.5, 0.8, 0.5).unwrap()).unwrap();
+    let mut learner = Learner::new(agent, VdbeSoftmax::new(2, 2, 1.0).unwrap(), Fixed::new(0.5)).unwrap();
     let mut env = AlwaysOne { state: 0 };
     let mut rng = run_rng(9, 9, 9);
-    learner.run_continuing(&mut env, 1, &mut rng, |_, _| {});
+    learner.run_continuing(&mut env, 1, &mut rng, |_, _| {}).unwrap();
     assert!((learner.policy.epsilon(0) - 0.8160602794142788).abs() < 1e-12, "ε(0) = {}", learner.policy.epsilon(0));
     assert_eq!(learner.policy.epsilon(1), 1.0);
-    // Continue from state 1 with one more step of the same loop.
-    learner.step(&mut env, 1, &mut rng);
+    // Continue from state 1 with one more step, driven from outside.
+    let action = learner.act(1, &mut rng);
+    assert_eq!(learner.step_parameters().map(|p| p.exploration), Some(0.5), "φ of the step");
+    let step = env.step(action, &mut rng);
+    learner.learn(&Transition { state: 1, action, reward: step.reward, next_state: step.state, terminal: false });
     assert!((learner.policy.epsilon(0) - 0.5728701166893198).abs() < 1e-12, "ε(0) = {}", learner.policy.epsilon(0));
     assert!((learner.policy.epsilon(1) - 0.8160602794142788).abs() < 1e-12, "ε(1) = {}", learner.policy.epsilon(1));
 }
@@ -289,12 +292,12 @@ proptest! {
         check_distribution(&out, "softmax")?;
         prop_assert!(sm.select(&values, 0, tau, &mut rng) < n);
 
-        let mut mbe = MaxBoltzmann::new(n, tau);
+        let mut mbe = MaxBoltzmann::new(n, tau).unwrap();
         mbe.probabilities(&values, 0, epsilon, &mut out);
         check_distribution(&out, "MBE")?;
         prop_assert!(mbe.select(&values, 0, epsilon, &mut rng) < n);
 
-        let mut vdbe = VdbeSoftmax::new(2, n, 1.0);
+        let mut vdbe = VdbeSoftmax::new(2, n, 1.0).unwrap();
         for &(change, log_phi) in &vdbe_changes {
             vdbe.observe_value_change(1, change, log_phi.exp());
         }
@@ -313,7 +316,7 @@ proptest! {
         let n = values.len();
         let mut rng = run_rng(seed, 1, 0);
         let mut eg = EpsilonGreedy::new(n);
-        let mut mbe = MaxBoltzmann::new(n, 1.0);
+        let mut mbe = MaxBoltzmann::new(n, 1.0).unwrap();
         for _ in 0..20 {
             let a = eg.select(&values, 0, 0.0, &mut rng);
             prop_assert!(is_greedy(&values, a), "ε-greedy picked {} in {:?}", a, values);
@@ -350,9 +353,9 @@ fn probabilities_finite_for_extreme_finite_values() {
     check(&out, "ε-greedy");
     Softmax::new(3).probabilities(&values, 0, 1.0, &mut out);
     check(&out, "softmax");
-    MaxBoltzmann::new(3, 1.0).probabilities(&values, 0, 0.5, &mut out);
+    MaxBoltzmann::new(3, 1.0).unwrap().probabilities(&values, 0, 0.5, &mut out);
     check(&out, "MBE");
-    VdbeSoftmax::new(1, 3, 1.0).probabilities(&values, 0, 1.0, &mut out);
+    VdbeSoftmax::new(1, 3, 1.0).unwrap().probabilities(&values, 0, 1.0, &mut out);
     check(&out, "VDBE-Softmax");
     assert!(failures.is_empty(), "Q = {values:?}: {failures:?}");
 }
@@ -389,8 +392,8 @@ fn select_frequencies_match_probabilities() {
     frequencies_match(EpsilonGreedy::new(4), &values, 0, 0.3, 1, "ε-greedy ε = 0.3");
     frequencies_match(EpsilonGreedy::new(4), &values, 0, 0.0, 2, "ε-greedy ε = 0 (tie break)");
     frequencies_match(Softmax::new(4), &values, 0, 0.7, 3, "softmax τ = 0.7");
-    frequencies_match(MaxBoltzmann::new(4, 1.0), &values, 0, 0.6, 4, "MBE ε = 0.6");
-    let mut vdbe = VdbeSoftmax::new(2, 4, 1.0);
+    frequencies_match(MaxBoltzmann::new(4, 1.0).unwrap(), &values, 0, 0.6, 4, "MBE ε = 0.6");
+    let mut vdbe = VdbeSoftmax::new(2, 4, 1.0).unwrap();
     vdbe.observe_value_change(1, 0.1, 1.0); // ε(1) = 1 + ¼·(1 − e^−0.1 − 1) ≈ 0.7738
     frequencies_match(vdbe.clone(), &values, 1, 1.0, 5, "VDBE-Softmax ε(1) ≈ 0.77");
     frequencies_match(vdbe, &values, 0, 1.0, 6, "VDBE-Softmax ε(0) = 1");

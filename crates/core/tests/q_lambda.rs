@@ -25,6 +25,13 @@ fn tr(state: usize, action: usize, reward: f64, next_state: usize, terminal: boo
     Transition { state, action, reward, next_state, terminal }
 }
 
+/// `QLambda::learn` with the agent's own λ and α: what a learner's fixed
+/// slots pass it.
+fn learn(agent: &mut QLambda, t: &Transition, on_update: impl FnMut(usize, f64)) -> f64 {
+    let QLambdaParams { lambda, alpha, .. } = *agent.params();
+    agent.learn(t, lambda, alpha, on_update)
+}
+
 /// α = 0.5, γ = 0.5, λ = 0.75 (γλ = 0.375), Θ as given.
 fn params(trace_threshold: f64, zero_other_traces: bool) -> QLambdaParams {
     let mut p = QLambdaParams::new(0.5, 0.5, 0.75).unwrap();
@@ -56,10 +63,10 @@ fn pair(s: usize, a: usize) -> usize {
 ///   decay: e(0,0) = 0.052734375, e(1,1) = 0.140625, e(2,0) = 0.375.
 /// Every trace so far is ≥ Θ = 0.03, so all three entries are still listed.
 fn three_entry_agent(zero_other_traces: bool) -> QLambda {
-    let mut agent = QLambda::new(5, NA, params(0.03, zero_other_traces));
-    assert_eq!(agent.learn(&tr(0, 0, 4.0, 1, false), |_, _| {}), 4.0);
-    assert_eq!(agent.learn(&tr(1, 1, 0.0, 2, false), |_, _| {}), 0.0);
-    assert_eq!(agent.learn(&tr(2, 0, 0.0, 0, false), |_, _| {}), 1.0);
+    let mut agent = QLambda::new(5, NA, params(0.03, zero_other_traces)).unwrap();
+    assert_eq!(learn(&mut agent, &tr(0, 0, 4.0, 1, false), |_, _| {}), 4.0);
+    assert_eq!(learn(&mut agent, &tr(1, 1, 0.0, 2, false), |_, _| {}), 0.0);
+    assert_eq!(learn(&mut agent, &tr(2, 0, 0.0, 0, false), |_, _| {}), 1.0);
     agent
 }
 
@@ -94,7 +101,7 @@ fn setup_has_three_traced_entries_with_hand_values() {
 fn greedy_step_credits_all_traced_pairs_decays_and_drops_below_threshold() {
     let mut agent = three_entry_agent(false);
     let mut changes = Vec::new();
-    let delta = agent.learn(&tr(3, 1, 3.0, 2, false), |s, c| changes.push((s, c)));
+    let delta = learn(&mut agent, &tr(3, 1, 3.0, 2, false), |s, c| changes.push((s, c)));
     close(delta, 3.25, "Δ");
 
     close(agent.value(0, 0), 2.156005859375, "Q(0,0)");
@@ -138,7 +145,7 @@ fn non_greedy_step_updates_only_the_taken_pair_and_clears_the_list() {
     let mut agent = three_entry_agent(false);
     let before: Vec<f64> = agent.table().to_vec();
     let mut changes = Vec::new();
-    let delta = agent.learn(&tr(0, 1, 10.0, 4, false), |s, c| changes.push((s, c)));
+    let delta = learn(&mut agent, &tr(0, 1, 10.0, 4, false), |s, c| changes.push((s, c)));
     close(delta, 10.0, "Δ");
     close(agent.value(0, 1), 5.0, "Q(0,1)");
     for (i, (&now, &old)) in agent.table().iter().zip(&before).enumerate() {
@@ -161,10 +168,10 @@ fn non_greedy_step_updates_only_the_taken_pair_and_clears_the_list() {
 /// Step 3: (s0,a0) again, r = 2, s' = 1 (Q(1,·) ≡ 0), tie → greedy. Δ = 2, α·Δ = 1.
 ///   replacing: e(0,0) ← 1 (accumulating would give 1.140625).
 fn replacing_scenario(zero_other_traces: bool) -> QLambda {
-    let mut agent = QLambda::new(3, NA, params(0.001, zero_other_traces));
-    agent.learn(&tr(1, 0, 0.0, 0, false), |_, _| {});
-    agent.learn(&tr(0, 0, 0.0, 1, false), |_, _| {});
-    agent.learn(&tr(0, 1, 0.0, 1, false), |_, _| {});
+    let mut agent = QLambda::new(3, NA, params(0.001, zero_other_traces)).unwrap();
+    learn(&mut agent, &tr(1, 0, 0.0, 0, false), |_, _| {});
+    learn(&mut agent, &tr(0, 0, 0.0, 1, false), |_, _| {});
+    learn(&mut agent, &tr(0, 1, 0.0, 1, false), |_, _| {});
     let t = agent.traces();
     close(t.trace(pair(1, 0)), 0.052734375, "e(1,0) before revisit");
     close(t.trace(pair(0, 1)), 0.375, "e(0,1) before revisit");
@@ -176,7 +183,7 @@ fn replacing_scenario(zero_other_traces: bool) -> QLambda {
         assert_eq!(t.len(), 3, "{:?}", t.entries());
         close(t.trace(pair(0, 0)), 0.140625, "e(0,0) before revisit");
     }
-    assert_eq!(agent.learn(&tr(0, 0, 2.0, 1, false), |_, _| {}), 2.0);
+    assert_eq!(learn(&mut agent, &tr(0, 0, 2.0, 1, false), |_, _| {}), 2.0);
     agent
 }
 
@@ -229,12 +236,12 @@ fn zero_other_traces_is_off_by_default() {
 #[test]
 fn terminal_successor_does_not_bootstrap() {
     for (terminal, want_delta, want_q) in [(true, 1.0, 0.5), (false, 3.5, 1.75)] {
-        let mut agent = QLambda::new(3, NA, params(0.001, false));
-        agent.learn(&tr(1, 0, 10.0, 2, false), |_, _| {});
+        let mut agent = QLambda::new(3, NA, params(0.001, false)).unwrap();
+        learn(&mut agent, &tr(1, 0, 10.0, 2, false), |_, _| {});
         close(agent.value(1, 0), 5.0, "Q(1,0)");
         agent.begin_episode();
         assert!(agent.traces().is_empty(), "begin_episode clears the list");
-        let delta = agent.learn(&tr(0, 0, 1.0, 1, terminal), |_, _| {});
+        let delta = learn(&mut agent, &tr(0, 0, 1.0, 1, terminal), |_, _| {});
         close(delta, want_delta, &format!("Δ (terminal = {terminal})"));
         close(agent.value(0, 0), want_q, &format!("Q(0,0) (terminal = {terminal})"));
     }
@@ -253,16 +260,16 @@ fn terminal_successor_does_not_bootstrap() {
 /// Treating the tie as non-greedy would leave Q(1,0) = 0.25 and an empty list.
 #[test]
 fn tied_action_counts_as_greedy() {
-    let mut agent = QLambda::new(2, NA, params(0.001, false));
-    agent.learn(&tr(0, 0, 2.0, 1, true), |_, _| {});
-    agent.learn(&tr(0, 1, 2.0, 1, true), |_, _| {});
+    let mut agent = QLambda::new(2, NA, params(0.001, false)).unwrap();
+    learn(&mut agent, &tr(0, 0, 2.0, 1, true), |_, _| {});
+    learn(&mut agent, &tr(0, 1, 2.0, 1, true), |_, _| {});
     assert_eq!(agent.values(0), &[1.0, 1.0]);
     assert!(agent.traces().is_empty(), "second step was non-greedy");
     agent.begin_episode();
-    close(agent.learn(&tr(1, 0, 0.0, 0, false), |_, _| {}), 0.5, "Δ");
+    close(learn(&mut agent, &tr(1, 0, 0.0, 0, false), |_, _| {}), 0.5, "Δ");
     close(agent.value(1, 0), 0.25, "Q(1,0)");
     let mut changes = Vec::new();
-    close(agent.learn(&tr(0, 1, 3.0, 1, true), |s, c| changes.push((s, c))), 2.0, "Δ");
+    close(learn(&mut agent, &tr(0, 1, 3.0, 1, true), |s, c| changes.push((s, c))), 2.0, "Δ");
     close(agent.value(0, 1), 2.0, "Q(0,1)");
     close(agent.value(1, 0), 0.625, "Q(1,0) credited through its trace");
     assert_eq!(agent.value(0, 0), 1.0);
@@ -285,9 +292,9 @@ fn tied_action_counts_as_greedy() {
 ///   Q(0,0) = −2 (now below Q(0,1) = 0), Q(1,0) = −2·0.375 = −0.75, list kept.
 #[test]
 fn greedy_test_uses_values_before_the_update() {
-    let mut agent = QLambda::new(2, NA, params(0.001, false));
-    agent.learn(&tr(1, 0, 0.0, 0, false), |_, _| {});
-    close(agent.learn(&tr(0, 0, -4.0, 1, false), |_, _| {}), -4.0, "Δ");
+    let mut agent = QLambda::new(2, NA, params(0.001, false)).unwrap();
+    learn(&mut agent, &tr(1, 0, 0.0, 0, false), |_, _| {});
+    close(learn(&mut agent, &tr(0, 0, -4.0, 1, false), |_, _| {}), -4.0, "Δ");
     close(agent.value(0, 0), -2.0, "Q(0,0)");
     close(agent.value(1, 0), -0.75, "Q(1,0)");
     assert_eq!(agent.traces().len(), 2);
@@ -341,7 +348,7 @@ proptest! {
         let (ns, na) = (6, 3);
         let mut p = QLambdaParams::new(alpha, gamma, 0.0).unwrap();
         p.zero_other_traces = zero_other;
-        let mut agent = QLambda::new(ns, na, p);
+        let mut agent = QLambda::new(ns, na, p).unwrap();
         let mut reference = OneStepQ::new(ns, na, alpha, gamma);
         let mut rng = run_rng(seed, 11, 0);
         for _ in 0..steps {
@@ -360,7 +367,7 @@ proptest! {
             let r: f64 = rng.random_range(-10.0..10.0);
             let s2 = rng.random_range(0..ns);
             let terminal = rng.random_bool(0.1);
-            agent.learn(&tr(s, a, r, s2, terminal), |_, _| {});
+            learn(&mut agent, &tr(s, a, r, s2, terminal), |_, _| {});
             reference.learn(s, a, r, s2, terminal);
             prop_assert!(agent.traces().len() <= 1, "λ = 0 keeps no old traces");
         }
@@ -383,10 +390,10 @@ proptest! {
         steps in 1u64..600,
     ) {
         let p = QLambdaParams::new(alpha, gamma, 0.0).unwrap();
-        let mut learner = Learner::new(QLambda::new(25, 4, p), EpsilonGreedy::new(4), Fixed::new(epsilon));
+        let mut learner = Learner::new(QLambda::new(25, 4, p).unwrap(), EpsilonGreedy::new(4), Fixed::new(epsilon)).unwrap();
         let mut robot = CrawlingRobot::new(1.0);
         let mut rng = run_rng(seed, 3, 7);
-        learner.run_continuing(&mut robot, steps, &mut rng, |_, _| {});
+        learner.run_continuing(&mut robot, steps, &mut rng, |_, _| {}).unwrap();
 
         let mut reference = OneStepQ::new(25, 4, alpha, gamma);
         let mut policy = EpsilonGreedy::new(4);
@@ -420,7 +427,7 @@ proptest! {
         let mut p = QLambdaParams::new(alpha, gamma, lambda).unwrap();
         p.trace_threshold = theta;
         p.zero_other_traces = zero_other;
-        let mut agent = QLambda::new(ns, na, p);
+        let mut agent = QLambda::new(ns, na, p).unwrap();
         let mut rng = run_rng(seed, 5, 1);
         for _ in 0..steps {
             let s = rng.random_range(0..ns);
@@ -433,7 +440,7 @@ proptest! {
             };
             let r: f64 = rng.random_range(-5.0..5.0);
             let s2 = rng.random_range(0..ns);
-            agent.learn(&tr(s, a, r, s2, rng.random_bool(0.05)), |_, _| {});
+            learn(&mut agent, &tr(s, a, r, s2, rng.random_bool(0.05)), |_, _| {});
 
             let t = agent.traces();
             let mut seen = vec![false; ns * na];
@@ -465,14 +472,14 @@ proptest! {
 ///   bootstraps; treating it as terminal would give Δ = 1, Q1 = 1.5).
 #[test]
 fn truncated_episode_still_bootstraps() {
-    let agent = QLambda::new(4, 1, QLambdaParams::new(0.5, 0.5, 0.0).unwrap());
-    let mut learner = Learner::new(agent, EpsilonGreedy::new(1), Fixed::new(0.0));
+    let agent = QLambda::new(4, 1, QLambdaParams::new(0.5, 0.5, 0.0).unwrap()).unwrap();
+    let mut learner = Learner::new(agent, EpsilonGreedy::new(1), Fixed::new(0.0)).unwrap();
     let mut env = Chain::new(1);
     let mut rng = run_rng(4, 0, 0);
-    let ep = learner.run_episode(&mut env, 100, &mut rng);
+    let ep = learner.run_episode(&mut env, 100, &mut rng).unwrap();
     assert_eq!((ep.episode_return, ep.length), (7.0, 3));
     assert_eq!(&learner.agent.table()[..3], &[0.5, 1.0, 2.0]);
-    let ep = learner.run_episode(&mut env, 2, &mut rng);
+    let ep = learner.run_episode(&mut env, 2, &mut rng).unwrap();
     assert_eq!(ep.end, rec_lambda::run::EpisodeEnd::StepLimit);
     assert_eq!(ep.length, 2);
     close(learner.agent.value(0, 0), 1.0, "Q0");
@@ -489,14 +496,14 @@ fn truncated_episode_still_bootstraps() {
 ///   unchanged (with stale traces they would gain 0.0625 and 0.125).
 #[test]
 fn episode_start_clears_the_trace_list() {
-    let agent = QLambda::new(4, 1, QLambdaParams::new(0.5, 0.5, 1.0).unwrap());
-    let mut learner = Learner::new(agent, EpsilonGreedy::new(1), Fixed::new(0.0));
+    let agent = QLambda::new(4, 1, QLambdaParams::new(0.5, 0.5, 1.0).unwrap()).unwrap();
+    let mut learner = Learner::new(agent, EpsilonGreedy::new(1), Fixed::new(0.0)).unwrap();
     let mut env = Chain::new(1);
     let mut rng = run_rng(5, 0, 0);
-    learner.run_episode(&mut env, 100, &mut rng);
+    learner.run_episode(&mut env, 100, &mut rng).unwrap();
     assert_eq!(&learner.agent.table()[..3], &[1.5, 2.0, 2.0]);
     assert_eq!(learner.agent.traces().len(), 3);
-    learner.run_episode(&mut env, 1, &mut rng);
+    learner.run_episode(&mut env, 1, &mut rng).unwrap();
     close(learner.agent.value(0, 0), 1.75, "Q0");
     assert_eq!(learner.agent.value(1, 0), 2.0, "Q1 must not be credited by a stale trace");
     assert_eq!(learner.agent.value(2, 0), 2.0, "Q2 must not be credited by a stale trace");

@@ -277,6 +277,9 @@ impl Policy for Recording {
     fn scale(&self) -> ParameterScale {
         self.inner.scale()
     }
+    fn num_actions(&self) -> usize {
+        self.inner.num_actions()
+    }
     fn select<R: rand::Rng + ?Sized>(&mut self, values: &[f64], state: usize, parameter: f64, rng: &mut R) -> usize {
         self.seen.push(parameter);
         self.inner.select(values, state, parameter, rng)
@@ -292,13 +295,13 @@ impl Policy for Recording {
 ///   μ = 0.5 + 0.1·7·(θ − 0.5), σ = 0.5 + 0.1·7·((θ − 0.5)² − 0.25)/0.5, ρ̄ = 0.7
 #[test]
 fn rec_global_in_the_learner_uses_undiscounted_return() {
-    let agent = QLambda::new(4, 2, QLambdaParams::new(0.5, 0.5, 0.9).unwrap());
+    let agent = QLambda::new(4, 2, QLambdaParams::new(0.5, 0.5, 0.9).unwrap()).unwrap();
     let rec = RecGlobal::new(ParameterScale::Linear, RecParams::defaults(ParameterScale::Linear, 0.1));
     let policy = Recording { inner: EpsilonGreedy::new(2), seen: Vec::new() };
-    let mut learner = Learner::new(agent, policy, rec);
+    let mut learner = Learner::new(agent, policy, rec).unwrap();
     let mut env = Chain::new(2);
     let mut rng = run_rng(33, 0, 0);
-    let ep = learner.run_episode(&mut env, 100, &mut rng);
+    let ep = learner.run_episode(&mut env, 100, &mut rng).unwrap();
     assert_eq!(ep.episode_return, 7.0);
     assert_eq!(ep.length, 3);
     assert_eq!(ep.end, EpisodeEnd::Goal(0));
@@ -415,12 +418,12 @@ fn rec_local_in_the_learner_uses_rho_after_the_q_update() {
             Step { state: 0, reward: 1.0, terminal: false }
         }
     }
-    let agent = QLambda::new(1, 1, QLambdaParams::new(0.5, 0.5, 0.9).unwrap());
+    let agent = QLambda::new(1, 1, QLambdaParams::new(0.5, 0.5, 0.9).unwrap()).unwrap();
     let rec = RecLocal::new(1, ParameterScale::Linear, RecParams::defaults(ParameterScale::Linear, 0.1));
     let policy = Recording { inner: EpsilonGreedy::new(1), seen: Vec::new() };
-    let mut learner = Learner::new(agent, policy, rec);
+    let mut learner = Learner::new(agent, policy, rec).unwrap();
     let mut rng = run_rng(34, 0, 0);
-    learner.run_continuing(&mut Loop, 1, &mut rng, |_, _| {});
+    learner.run_continuing(&mut Loop, 1, &mut rng, |_, _| {}).unwrap();
     assert_eq!(learner.agent.value(0, 0), 0.5);
     let theta = learner.policy.seen[0];
     let want = spec_update(0.5, 0.5, 0.0, theta, 1.25, 0.1, LINEAR);
