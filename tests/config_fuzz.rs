@@ -166,6 +166,15 @@ fn plausible(key: &Key) -> BoxedStrategy<Value> {
         Kind::Numbers => prop::collection::vec(prop_oneof![6 => -1.0..=1.0f64, 1 => float()], 1..4)
             .prop_map(|v| Value::Array(v.into_iter().map(Value::Float).collect()))
             .boxed(),
+        // Maps: rows of one length over S, F, H, G (valid once an S is drawn); sometimes any words.
+        Kind::Texts => prop_oneof![
+            3 => (1..4usize, 1..4usize).prop_flat_map(|(rows, cols)| {
+                prop::collection::vec(prop::collection::vec(prop::sample::select(vec!['S', 'F', 'H', 'G']), cols), rows)
+            })
+            .prop_map(|rows| Value::Array(rows.into_iter().map(|r| Value::String(r.into_iter().collect())).collect())),
+            1 => prop::collection::vec(word(), 0..3).prop_map(|w| Value::Array(w.into_iter().map(Value::String).collect())),
+        ]
+        .boxed(),
     };
     if !key.sweepable {
         return prop_oneof![40 => one.clone(), 1 => prop::collection::vec(one, 0..3).prop_map(Value::Array)].boxed();

@@ -29,12 +29,14 @@ pub enum SettingType {
     Counts(usize),
     /// A non-empty list of finite numbers.
     Numbers,
+    /// A non-empty list of strings.
+    Texts,
 }
 
 impl SettingType {
     /// Whether the setting's own value is a list (so only a list of lists sweeps).
     pub fn is_list(self) -> bool {
-        matches!(self, SettingType::Counts(_) | SettingType::Numbers)
+        matches!(self, SettingType::Counts(_) | SettingType::Numbers | SettingType::Texts)
     }
 
     /// The type in words, as the configuration reference prints it.
@@ -48,6 +50,7 @@ impl SettingType {
             SettingType::Bool => "true or false".into(),
             SettingType::Counts(n) => format!("a list of {n} integers ≥ 1"),
             SettingType::Numbers => "a non-empty list of numbers".into(),
+            SettingType::Texts => "a non-empty list of strings".into(),
         }
     }
 }
@@ -94,6 +97,8 @@ pub enum SettingValue {
     Integers(Vec<u64>),
     /// [`SettingType::Numbers`].
     Numbers(Vec<f64>),
+    /// [`SettingType::Texts`].
+    Texts(Vec<String>),
 }
 
 /// Why a builder could not build a concept from its settings.
@@ -179,6 +184,14 @@ pub trait Lookup {
         match self.get(setting)? {
             SettingValue::Integers(x) => Some(x),
             other => unreachable!("{} is declared a list of integers, read {other:?}", setting.path),
+        }
+    }
+
+    /// A list of strings, if set.
+    fn texts(&self, setting: &'static Setting) -> Option<Vec<String>> {
+        match self.get(setting)? {
+            SettingValue::Texts(x) => Some(x),
+            other => unreachable!("{} is declared a list of strings, read {other:?}", setting.path),
         }
     }
 

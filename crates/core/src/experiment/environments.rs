@@ -478,6 +478,7 @@ impl Serialize for CustomSpec {
                 SettingValue::Bool(b) => map.serialize_entry(name, b)?,
                 SettingValue::Integers(v) => map.serialize_entry(name, v)?,
                 SettingValue::Numbers(v) => map.serialize_entry(name, v)?,
+                SettingValue::Texts(v) => map.serialize_entry(name, v)?,
             }
         }
         map.end()

@@ -104,6 +104,13 @@ pub(super) fn check(setting: &Setting, value: &Value) -> Result<SettingValue, Co
                 _ => return Err(ConfigError::invalid(key, &value_text(value), &ty.describe())),
             }
         }
+        (SettingType::Texts, Value::Array(items)) => {
+            let texts: Option<Vec<String>> = items.iter().map(|v| v.as_str().map(str::to_string)).collect();
+            match texts {
+                Some(t) if !t.is_empty() => SettingValue::Texts(t),
+                _ => return Err(ConfigError::invalid(key, &value_text(value), &ty.describe())),
+            }
+        }
         _ => return Err(wrong()),
     })
 }
