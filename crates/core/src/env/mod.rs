@@ -6,15 +6,24 @@
 //! draws its randomness (start states, reward noise) from the run's generator,
 //! passed in on every call, so a run is reproducible from its seed alone.
 
+mod cliff_walking;
 mod continuous;
 mod crawler;
 mod encoder;
+mod frozen_lake;
 mod mountain_car;
+mod tabular_model;
+mod taxi;
 
 pub use continuous::{ContinuousEnvironment, ObservationError, StepOutcome};
 pub use crawler::{CrawlerAction, CrawlingRobot, RewardModel, RewardModelError};
 pub use encoder::{GridEncoder, GridError, StateEncoder, Tabular};
 pub use mountain_car::{MOUNTAIN_CAR_BINS, MountainCar, TwoGoalMountainCar, TwoGoalSettings, TwoGoalSettingsError};
+
+pub use cliff_walking::{CLIFF_COLS, CLIFF_GOAL, CLIFF_ROWS, CLIFF_START, CliffWalkingSettings};
+pub use frozen_lake::{FROZEN_LAKE_4X4, FROZEN_LAKE_8X8, FROZEN_LAKE_GOALS, FrozenLakeError, FrozenLakeSettings};
+pub use tabular_model::{ModelEnvironment, ModelError, Outcome, TabularModel};
+pub use taxi::{TAXI_PADS, TaxiError, TaxiSettings, taxi_state};
 
 use rand::Rng;
 
@@ -85,5 +94,12 @@ pub trait Environment {
     /// last step reached. Only asked after a step that returned `terminal`.
     fn goal_reached(&self) -> usize {
         0
+    }
+
+    /// The task's full transition model, if it is a finite table
+    /// ([`ModelEnvironment`]); `None` for tasks with continuous dynamics or
+    /// noise (the default). `rec-lambda model` prints it.
+    fn model(&self) -> Option<&TabularModel> {
+        None
     }
 }

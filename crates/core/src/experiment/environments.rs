@@ -11,7 +11,8 @@ use serde::Serialize;
 
 use super::spec::check_reward_scale;
 use crate::env::{
-    ContinuousEnvironment, CrawlingRobot, Environment, MOUNTAIN_CAR_BINS, MountainCar, Tabular, TwoGoalMountainCar,
+    CliffWalkingSettings, ContinuousEnvironment, CrawlingRobot, Environment, FROZEN_LAKE_GOALS, FrozenLakeError,
+    FrozenLakeSettings, MOUNTAIN_CAR_BINS, ModelEnvironment, MountainCar, Tabular, TaxiSettings, TwoGoalMountainCar,
     TwoGoalSettings, TwoGoalSettingsError,
 };
 use crate::error::ParameterError;
@@ -134,6 +135,57 @@ pub const TWO_GOAL_SETTINGS: [Setting; 13] = [
     ),
 ];
 
+/// `environment.is_slippery` (frozen-lake, cliff-walking).
+pub const IS_SLIPPERY: Setting = env_setting(
+    "environment.is_slippery",
+    SettingType::Bool,
+    "true (frozen-lake) / false (cliff-walking); Gymnasium",
+    "frozen-lake, cliff-walking: a move goes the intended way with probability success_rate (frozen-lake) or 1/3 \
+     (cliff-walking), else to either side of it, equally.",
+);
+
+/// `environment.map_name` (frozen-lake).
+pub const MAP_NAME: Setting = Setting {
+    path: "environment.map_name",
+    ty: SettingType::Choice(&["4x4", "8x8"]),
+    sweepable: true,
+    default: "4x4 (Gymnasium)",
+    doc: "frozen-lake: Gymnasium's map; the 8x8 map's step limit is 200 (FrozenLake8x8-v1), others' 100.",
+    read_by: "only frozen-lake reads it, and only when environment.desc is not set",
+};
+
+/// `environment.desc` (frozen-lake).
+pub const DESC: Setting = env_setting(
+    "environment.desc",
+    SettingType::Texts,
+    "map_name's map",
+    "frozen-lake: a custom map as Gymnasium's desc, one string per row of S (start), F (frozen), H (hole), G (goal).",
+);
+
+/// `environment.success_rate` (frozen-lake).
+pub const SUCCESS_RATE: Setting = env_setting(
+    "environment.success_rate",
+    SettingType::Number,
+    "1/3 (Gymnasium)",
+    "frozen-lake, slippery: probability of moving the intended way; each side gets half the rest.",
+);
+
+/// `environment.is_rainy` (taxi).
+pub const IS_RAINY: Setting = env_setting(
+    "environment.is_rainy",
+    SettingType::Bool,
+    "false (Gymnasium)",
+    "taxi: a possible move goes the intended way with probability rainy_probability, else to either side, equally.",
+);
+
+/// `environment.rainy_probability` (taxi).
+pub const RAINY_PROBABILITY: Setting = env_setting(
+    "environment.rainy_probability",
+    SettingType::Number,
+    "0.8 (Gymnasium)",
+    "taxi, rainy: probability of moving the intended way.",
+);
+
 /// What a task is, for the rest of the system.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct EnvironmentDecl {
@@ -166,6 +218,12 @@ pub enum EnvironmentKind {
     MountainCar,
     /// The two-goal mountain car (docs/MODEL.md §4, our reconstruction) on a grid.
     TwoGoalMountainCar,
+    /// Gymnasium's FrozenLake-v1.
+    FrozenLake,
+    /// Gymnasium's CliffWalking-v1.
+    CliffWalking,
+    /// Gymnasium's Taxi-v4.
+    Taxi,
 }
 
 const CRAWLER: EnvironmentDecl = EnvironmentDecl {
@@ -204,12 +262,35 @@ const TWO_GOAL: EnvironmentDecl = EnvironmentDecl {
     goal_names: &TwoGoalMountainCar::GOAL_NAMES,
 };
 
+const FROZEN_LAKE: EnvironmentDecl = EnvironmentDecl {
+    name: "frozen-lake",
+    settings: &[&MAP_NAME, &DESC, &IS_SLIPPERY, &SUCCESS_RATE],
+    default_max_episode_steps: Some(FrozenLakeSettings::DEFAULT_MAX_STEPS),
+    goal_names: &FROZEN_LAKE_GOALS,
+};
+
+const CLIFF_WALKING: EnvironmentDecl = EnvironmentDecl {
+    name: "cliff-walking",
+    settings: &[&IS_SLIPPERY],
+    default_max_episode_steps: Some(CliffWalkingSettings::DEFAULT_MAX_STEPS),
+    goal_names: &["goal"],
+};
+
+const TAXI: EnvironmentDecl = EnvironmentDecl {
+    name: "taxi",
+    settings: &[&IS_RAINY, &RAINY_PROBABILITY],
+    default_max_episode_steps: Some(TaxiSettings::DEFAULT_MAX_STEPS),
+    goal_names: &["goal"],
+};
+
 impl EnvironmentKind {
     /// Every built-in task, in the order of the configuration reference.
-    pub const ALL: [EnvironmentKind; 3] = [Self::Crawler, Self::MountainCar, Self::TwoGoalMountainCar];
+    pub const ALL: [EnvironmentKind; 6] =
+        [Self::Crawler, Self::MountainCar, Self::TwoGoalMountainCar, Self::FrozenLake, Self::CliffWalking, Self::Taxi];
 
     /// Their names.
-    pub const NAMES: [&'static str; 3] = [CRAWLER.name, MOUNTAIN_CAR.name, TWO_GOAL.name];
+    pub const NAMES: [&'static str; 6] =
+        [CRAWLER.name, MOUNTAIN_CAR.name, TWO_GOAL.name, FROZEN_LAKE.name, CLIFF_WALKING.name, TAXI.name];
 
     /// The task's declaration.
     pub const fn decl(self) -> &'static EnvironmentDecl {
@@ -217,6 +298,9 @@ impl EnvironmentKind {
             EnvironmentKind::Crawler => &CRAWLER,
             EnvironmentKind::MountainCar => &MOUNTAIN_CAR,
             EnvironmentKind::TwoGoalMountainCar => &TWO_GOAL,
+            EnvironmentKind::FrozenLake => &FROZEN_LAKE,
+            EnvironmentKind::CliffWalking => &CLIFF_WALKING,
+            EnvironmentKind::Taxi => &TAXI,
         }
     }
 
@@ -278,6 +362,26 @@ impl EnvironmentKind {
                 }
                 EnvironmentSpec::TwoGoalMountainCar { bins: bins(), settings }
             }
+            EnvironmentKind::FrozenLake => {
+                let mut lake = match lookup.texts(&DESC) {
+                    Some(desc) => FrozenLakeSettings { desc, ..FrozenLakeSettings::default() },
+                    None => FrozenLakeSettings::named(&lookup.text(&MAP_NAME).unwrap_or_else(|| "4x4".into()))
+                        .expect("map_name is one of the declared choices"),
+                };
+                lake.is_slippery = lookup.bool_or(&IS_SLIPPERY, true);
+                lake.success_rate = lookup.number_or(&SUCCESS_RATE, lake.success_rate);
+                if let Err(FrozenLakeError::BadMap { desc, allowed }) = lake.validate() {
+                    return Err(SettingError::Conflict { setting: &DESC, value: format!("{desc:?}"), allowed });
+                }
+                EnvironmentSpec::FrozenLake(lake)
+            }
+            EnvironmentKind::CliffWalking => {
+                EnvironmentSpec::CliffWalking(CliffWalkingSettings { is_slippery: lookup.bool_or(&IS_SLIPPERY, false) })
+            }
+            EnvironmentKind::Taxi => EnvironmentSpec::Taxi(TaxiSettings {
+                is_rainy: lookup.bool_or(&IS_RAINY, false),
+                rainy_probability: lookup.number_or(&RAINY_PROBABILITY, TaxiSettings::default().rainy_probability),
+            }),
         };
         Ok(spec.validated()?)
     }
@@ -304,6 +408,12 @@ pub enum EnvironmentSpec {
         /// The task's numbers.
         settings: TwoGoalSettings,
     },
+    /// Gymnasium's FrozenLake-v1.
+    FrozenLake(FrozenLakeSettings),
+    /// Gymnasium's CliffWalking-v1.
+    CliffWalking(CliffWalkingSettings),
+    /// Gymnasium's Taxi-v4.
+    Taxi(TaxiSettings),
     /// A user's task, registered with a [`Registry`](super::Registry).
     #[serde(untagged)]
     Custom(CustomSpec),
@@ -326,6 +436,9 @@ impl EnvironmentSpec {
             EnvironmentSpec::Crawler { .. } => EnvironmentKind::Crawler.decl(),
             EnvironmentSpec::MountainCar { .. } => EnvironmentKind::MountainCar.decl(),
             EnvironmentSpec::TwoGoalMountainCar { .. } => EnvironmentKind::TwoGoalMountainCar.decl(),
+            EnvironmentSpec::FrozenLake(_) => EnvironmentKind::FrozenLake.decl(),
+            EnvironmentSpec::CliffWalking(_) => EnvironmentKind::CliffWalking.decl(),
+            EnvironmentSpec::Taxi(_) => EnvironmentKind::Taxi.decl(),
             EnvironmentSpec::Custom(custom) => custom.entry.decl,
         }
     }
@@ -338,7 +451,10 @@ impl EnvironmentSpec {
     /// The episode step limit of the task when the experiment sets none;
     /// `None` for a continuing task.
     pub fn default_max_episode_steps(&self) -> Option<u64> {
-        self.decl().default_max_episode_steps
+        match self {
+            EnvironmentSpec::FrozenLake(lake) => Some(lake.default_max_episode_steps()),
+            _ => self.decl().default_max_episode_steps,
+        }
     }
 
     /// Builds the task and hands it to `visitor`: the one place that turns
@@ -355,6 +471,13 @@ impl EnvironmentSpec {
             EnvironmentSpec::TwoGoalMountainCar { bins, settings } => {
                 let car = TwoGoalMountainCar::new(settings.clone()).expect("settings are validated");
                 visitor.visit(Tabular::grid(car, bins).expect("bins are validated"))
+            }
+            EnvironmentSpec::FrozenLake(lake) => {
+                visitor.visit(ModelEnvironment::new(lake.model().expect("the lake is validated")))
+            }
+            EnvironmentSpec::CliffWalking(cliff) => visitor.visit(ModelEnvironment::new(cliff.model())),
+            EnvironmentSpec::Taxi(taxi) => {
+                visitor.visit(ModelEnvironment::new(taxi.model().expect("the taxi is validated")))
             }
             EnvironmentSpec::Custom(_) => {
                 unreachable!("a custom task runs through its registry entry, never through with_env")
@@ -388,6 +511,18 @@ impl EnvironmentSpec {
                 check_reward_scale("right_goal_reward", settings.right_goal_reward, true)?;
                 check_bins(bins, settings.accelerations.len())?;
             }
+            EnvironmentSpec::FrozenLake(lake) => lake.validate().map_err(|e| match e {
+                FrozenLakeError::SuccessRate(x) => {
+                    ParameterError { name: SUCCESS_RATE.name(), value: x, allowed: "a probability in [0, 1]".into() }
+                }
+                other => ParameterError { name: DESC.name(), value: f64::NAN, allowed: other.to_string() },
+            })?,
+            EnvironmentSpec::CliffWalking(_) => {}
+            EnvironmentSpec::Taxi(taxi) => taxi.validate().map_err(|e| ParameterError {
+                name: RAINY_PROBABILITY.name(),
+                value: e.0,
+                allowed: "a probability in [0, 1]".into(),
+            })?,
             EnvironmentSpec::Custom(_) => {}
         }
         Ok(self)

@@ -59,17 +59,17 @@ pub const RUN_EPISODES: Setting = Setting {
     ty: SettingType::Count,
     sweepable: false,
     default: "required for episodic tasks",
-    doc: "Episodes per run of an episodic task (the mountain cars).",
-    read_by: "only episodic tasks (the mountain cars) have episodes",
+    doc: "Episodes per run of an episodic task (all but the crawler).",
+    read_by: "only episodic tasks (all but the crawler) have episodes",
 };
 /// `run.max_episode_steps` (episodic tasks).
 pub const MAX_EPISODE_STEPS: Setting = Setting {
     path: "run.max_episode_steps",
     ty: SettingType::Count,
     sweepable: false,
-    default: "200 (mountain-car, Gymnasium) / 1000 (two-goal, ours)",
+    default: "200 (mountain-car, taxi; Gymnasium) / 100, 200 on the 8x8 map (frozen-lake, Gymnasium) / 1000 (two-goal, ours) / 500 (cliff-walking, ours)",
     doc: "Step limit of an episode: a truncation, which still bootstraps.",
-    read_by: "only episodic tasks (the mountain cars) have episodes",
+    read_by: "only episodic tasks (all but the crawler) have episodes",
 };
 /// `run.curve_bin`.
 pub const CURVE_BIN: Setting = Setting {
@@ -86,10 +86,16 @@ pub const CURVE_BIN: Setting = Setting {
 /// run's length. Each concept's own file declares its settings; this is the
 /// order they are listed in.
 pub fn cell_settings() -> Vec<&'static Setting> {
-    use super::environments::{BINS, REWARD_NOISE_SD, TWO_GOAL_SETTINGS};
+    use super::environments::EnvironmentKind;
     use super::policies::BOLTZMANN_TEMPERATURE;
-    let mut all: Vec<&'static Setting> = vec![&ENVIRONMENT_KIND, &REWARD_NOISE_SD, &BINS];
-    all.extend(TWO_GOAL_SETTINGS.iter());
+    // The tasks' settings in the order of their declarations, each once (a
+    // setting several tasks read, like `environment.bins`, at its first).
+    let mut all: Vec<&'static Setting> = vec![&ENVIRONMENT_KIND];
+    for setting in EnvironmentKind::ALL.iter().flat_map(|k| k.decl().settings.iter().copied()) {
+        if !all.iter().any(|s| s.path == setting.path) {
+            all.push(setting);
+        }
+    }
     all.extend([
         &EXPLORATION_POLICY,
         &EXPLORATION_CONTROL,
@@ -209,7 +215,7 @@ impl CellSpec {
         let count = |setting: &'static Setting, default: Option<u64>| {
             lookup.integer(setting).or(default).ok_or(SettingError::Missing(setting))
         };
-        let horizon = match decl.default_max_episode_steps {
+        let horizon = match environment.default_max_episode_steps() {
             None => Horizon::Steps { steps: count(&RUN_STEPS, None)? },
             limit => Horizon::Episodes {
                 episodes: count(&RUN_EPISODES, None)?,
