@@ -26,6 +26,8 @@ enum Command {
     Plot(cli::reproduce::PlotArgs),
     /// Print a mountain car's trajectory as CSV under a list of actions or a policy file.
     Trace(cli::trace::TraceArgs),
+    /// Print a tabular task's full transition model as CSV (state,action,probability,next_state,reward,terminal).
+    Model(cli::model::ModelArgs),
     /// Print every setting an experiment file may contain, as a Markdown table.
     Keys,
 }
@@ -37,6 +39,7 @@ fn main() -> std::process::ExitCode {
         Command::Reproduce(args) => report(cli::reproduce::reproduce(&args)),
         Command::Merge(args) => report(cli::merge::merge(&args)),
         Command::Plot(args) => report(cli::reproduce::plot(&args)),
+        Command::Model(args) => report(cli::model::model(&args)),
         Command::Keys => {
             print!("{}", rec_lambda_sweep::config::reference_markdown());
             std::process::ExitCode::SUCCESS
