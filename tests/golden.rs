@@ -70,3 +70,28 @@ fn fixed_controls_and_options_are_unchanged() {
         ],
     );
 }
+
+#[test]
+fn toy_text_small_runs_are_unchanged() {
+    // Gymnasium's toy-text tasks: their tables, start draws and step limits.
+    run_case("frozen-lake", "experiments/frozen-lake.toml", &["--runs", "3", "--set", "run.episodes=40"]);
+    run_case(
+        "cliff-walking",
+        "experiments/cliff-walking.toml",
+        &["--runs", "2", "--set", "run.episodes=10", "--set", "environment.is_slippery=true"],
+    );
+    run_case(
+        "taxi",
+        "experiments/taxi.toml",
+        &[
+            "--runs",
+            "2",
+            "--set",
+            "run.episodes=10",
+            "--set",
+            "exploration.control=fixed",
+            "--set",
+            "exploration.value=[0.05, 0.2]",
+        ],
+    );
+}
