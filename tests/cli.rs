@@ -390,6 +390,24 @@ fn a_shard_is_refused_in_another_shards_directory_unless_forced() {
 }
 
 #[test]
+fn plot_names_a_missing_or_unfinished_directory_once() {
+    let dir = TempDir::new().unwrap();
+    let missing = dir.path().join("no-such-dir");
+    let output = rec_lambda().arg("plot").arg(&missing).assert().failure().get_output().stderr.clone();
+    let message = String::from_utf8(output).unwrap();
+    assert_eq!(message.matches(&*missing.display().to_string()).count(), 1, "{message}");
+    assert!(message.contains("is not a directory") && !message.contains("os error"), "{message}");
+    let (_, [sh1, _]) = two_shards(&dir);
+    rec_lambda()
+        .arg("plot")
+        .arg(&sh1)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("is not a results directory").and(predicate::str::contains("merge")));
+    assert!(!sh1.join("figures").exists());
+}
+
+#[test]
 fn counts_of_one_are_singular() {
     let dir = TempDir::new().unwrap();
     let file = write_experiment(&dir, TINY);

@@ -27,8 +27,10 @@ fn png_size(bytes: &[u8]) -> (u32, u32) {
     (info.width, info.height)
 }
 
+/// One quick reproduction serves both checks: running `reproduce fig2
+/// --quick` a second time for the redraw would cost a third of this test.
 #[test]
-fn quick_reproduction_writes_figures_and_a_report_naming_every_claim() {
+fn quick_reproduction_writes_figures_and_a_report_naming_every_claim_and_plot_redraws_them() {
     let dir = TempDir::new().unwrap();
     rec_lambda().args(["reproduce", "all", "--quick", "--out", dir.path().to_str().unwrap()]).assert().success();
     common::golden::check("reproduce-quick", dir.path());
@@ -86,13 +88,22 @@ fn quick_reproduction_writes_figures_and_a_report_naming_every_claim() {
             assert!(report.contains(&format!("(figures/{name})")), "the report shows {name}");
         }
     }
+    // What the figures say: the fixed parameter by its symbol, the setup and the bands.
+    let svg = |fig: &str, name: &str| fs::read_to_string(dir.path().join(fig).join("figures").join(name)).unwrap();
+    let fixed = svg("fig2", "fig2-fixed-egreedy.svg");
+    assert!(fixed.contains("ε = 0.01") && !fixed.contains("value"), "the legend names ε");
+    assert!(fixed.contains("γ = 0.95, 5000 steps per run, 20 runs; bands: 95% confidence intervals over runs"));
+    let fig3 = svg("fig3", "fig3-return-vs-lambda.svg");
+    assert!(fig3.contains("α = 0.5, γ = 1, 100 episodes per run, 10 runs; bands: 95% confidence intervals over runs"));
+    let curves = svg("fig3", "fig3-curves-lambda-0.svg");
+    assert!(curves.contains("α = 0.5, γ = 1, bins of 1 episode, 10 runs; bands: 95% confidence intervals over runs"));
+    assert!(svg("fig3", "fig3-fixed-mbe.svg").contains("ε = 0.5"));
+    plot_redraws_identical_figures_and_report(&dir.path().join("fig2"));
 }
 
-#[test]
-fn plot_redraws_identical_figures_and_report() {
-    let dir = TempDir::new().unwrap();
-    rec_lambda().args(["reproduce", "fig2", "--quick", "--out", dir.path().to_str().unwrap()]).assert().success();
-    let root = dir.path().join("fig2");
+/// `rec-lambda plot` on the reproduction directory `root` draws the same
+/// figures and writes the same report again.
+fn plot_redraws_identical_figures_and_report(root: &Path) {
     let before = pngs(&root.join("figures"));
     let report = fs::read(root.join("report.md")).unwrap();
     fs::remove_dir_all(root.join("figures")).unwrap();
@@ -115,4 +126,10 @@ fn plot_draws_a_run_directory() {
     rec_lambda().args(["plot", out.to_str().unwrap()]).assert().success();
     let bytes = fs::read(out.join("figures").join("mean-vs-lambda.png")).unwrap();
     assert_eq!(png_size(&bytes), (1600, 600));
+    // Titled with the experiment's name, not the directory's; the metric and
+    // the axes in words, with units.
+    let svg = fs::read_to_string(out.join("figures").join("mean-vs-lambda.svg")).unwrap();
+    assert!(svg.contains("crawler: average reward per step (encoder ticks)"), "title");
+    assert!(svg.contains("against λ (trace decay), 4 runs; bands: 95% confidence intervals over runs"), "subtitle");
+    assert!(svg.contains("\nλ (trace decay)\n") && !svg.contains("\nlambda\n"), "x axis label");
 }

@@ -4,9 +4,11 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 
+use rec_lambda::experiment::PolicyKind;
+use rec_lambda_report::labels::column_label;
 use rec_lambda_report::paper::{self, Paper, Setup};
 use rec_lambda_report::plot::LineFigure;
 use rec_lambda_report::results::ResultsTable;
@@ -97,18 +99,19 @@ fn run_figure(figure: Paper, dir: &Path, args: &ReproduceArgs, threads: usize) -
         Paper::Figure2 => rec.runs,
         Paper::Figure3 => rec.runs.min(50),
     };
-    for policy in paper::POLICIES {
-        let values: Vec<String> = paper::fixed_values(policy).iter().map(f64::to_string).collect();
+    for policy in PolicyKind::ALL {
+        let name = policy.name();
+        let values: Vec<String> = paper::fixed_grid(policy).iter().map(f64::to_string).collect();
         let mut fixed_changes = changes.clone();
         fixed_changes.extend([
-            format!("exploration.policy={policy}"),
+            format!("exploration.policy={name}"),
             "exploration.control=fixed".into(),
             format!("exploration.value=[{}]", values.join(", ")),
             "agent.lambda=[0, 0.5, 1]".into(),
             format!("run.runs={fixed_runs}"),
         ]);
         let fixed = experiment(text, &fixed_changes)?;
-        execute(&fixed, &dir.join(format!("fixed-{policy}")), threads, options)?;
+        execute(&fixed, &dir.join(format!("fixed-{name}")), threads, options)?;
     }
     let mut command = format!("rec-lambda reproduce {}", figure.name());
     if args.quick {
@@ -126,9 +129,9 @@ fn run_figure(figure: Paper, dir: &Path, args: &ReproduceArgs, threads: usize) -
             "Beyond the paper, each policy also ran under fixed control (our choice of grid: ε ∈ {{{}}} for \
              egreedy and mbe, τ ∈ {{{}}} for softmax, φ ∈ {{{}}} for vdbe-softmax) at λ ∈ {{0, 0.5, 1}} with \
              {fixed_runs} runs per cell, otherwise as above.",
-            join(paper::fixed_values("egreedy")),
-            join(paper::fixed_values("softmax")),
-            join(paper::fixed_values("vdbe-softmax")),
+            join(paper::fixed_grid(PolicyKind::Egreedy)),
+            join(paper::fixed_grid(PolicyKind::Softmax)),
+            join(paper::fixed_grid(PolicyKind::VdbeSoftmax)),
         ),
     })
 }
@@ -175,14 +178,25 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
         println!("redrew {} -> {}", args.dir.join("figures").display(), report.display());
         return Ok(());
     }
+    let dir = args.dir.display();
+    if !args.dir.is_dir() {
+        bail!("{dir} is not a directory: give a results directory written by `rec-lambda run` or `reproduce`");
+    }
+    if !args.dir.join("summary.csv").exists() {
+        bail!(
+            "{dir} is not a results directory: it has neither summary.csv (written by `rec-lambda run`; a shard's \
+             directory has none until `rec-lambda merge`) nor setup.json (written by `rec-lambda reproduce`)"
+        );
+    }
     let summary = ResultsTable::summary(&args.dir)?;
     let runs = summary.number(0, "runs")?;
-    let name = args.dir.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let (metric, x) = (column_label(&args.metric, &summary), column_label(&args.x, &summary));
     let mut figure = LineFigure::new(&args.x, &args.metric)
         .series(&args.series)
-        .title(&format!("{name}: {} ({runs} runs, 95% CI)", args.metric))
-        .x_label(&args.x)
-        .y_label(&args.metric);
+        .title(&format!("{}: {metric}", experiment_name(&args.dir)))
+        .subtitle(&format!("against {x}, {runs} runs; bands: 95% confidence intervals over runs"))
+        .x_label(&x)
+        .y_label(&metric);
     if summary.distinct(&args.panels)?.len() > 1 {
         figure = figure.panels(&args.panels);
     }
@@ -194,4 +208,14 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
     let files = figure.draw(&summary, &stem)?;
     println!("drew {}", files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(", "));
     Ok(())
+}
+
+/// The experiment's name, from its `manifest.json`; the directory's name if
+/// that cannot be read.
+fn experiment_name(dir: &Path) -> String {
+    std::fs::read_to_string(dir.join("manifest.json"))
+        .ok()
+        .and_then(|text| serde_json::from_str::<serde_json::Value>(&text).ok())
+        .and_then(|manifest| manifest["name"].as_str().map(str::to_string))
+        .unwrap_or_else(|| dir.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned()))
 }

@@ -5,7 +5,7 @@
 //! with typed, by-name access; [`plot`] draws line figures with confidence
 //! bands ([`LineFigure`](plot::LineFigure)) and per-state heat maps
 //! ([`heatmap`](plot::heatmap)) as PNG and SVG, byte-identical for the same
-//! input.
+//! input; [`labels`] says what a column means, for axis labels.
 //!
 //! ```
 //! use rec_lambda_report::plot::{Band, LineFigure};
@@ -25,6 +25,7 @@
 //! ```
 
 pub mod claims;
+pub mod labels;
 pub mod paper;
 pub mod plot;
 pub mod results;

@@ -71,6 +71,45 @@ impl Paper {
             Paper::Figure3 => "mean return per episode",
         }
     }
+
+    /// What a run's length and the curves' `end` count.
+    fn unit(self) -> &'static str {
+        match self {
+            Paper::Figure2 => "step",
+            Paper::Figure3 => "episode",
+        }
+    }
+}
+
+/// `n` `unit`s: `1 episode`, `500 episodes`.
+fn count(n: f64, unit: &str) -> String {
+    if n == 1.0 { format!("1 {unit}") } else { format!("{n} {unit}s") }
+}
+
+/// The line under a figure's title: the settings all its lines share (α
+/// and γ where they have one value), `length` (the run length or the bin
+/// width), the runs, and what the bands are.
+fn setup_line(table: &ResultsTable, length: &str, runs: u64) -> Result<String, ResultsError> {
+    let mut parts = Vec::new();
+    for (column, symbol) in [("alpha", "α"), ("gamma", "γ")] {
+        if let [value] = table.distinct(column)?.as_slice() {
+            parts.push(format!("{symbol} = {value}"));
+        }
+    }
+    parts.extend([length.to_string(), format!("{runs} runs")]);
+    Ok(format!("{}; bands: 95% confidence intervals over runs", parts.join(", ")))
+}
+
+/// The run length, `5000 steps per run`, and the curves' bin width, `bins
+/// of 100 steps`, from `curves.csv`.
+fn lengths(curves: &ResultsTable, paper: Paper) -> Result<(String, String), ResultsError> {
+    let (mut last, mut first) = (0.0_f64, f64::INFINITY);
+    for row in 0..curves.len() {
+        let end = curves.number(row, END)?;
+        last = last.max(end);
+        first = first.min(end);
+    }
+    Ok((format!("{} per run", count(last, paper.unit())), format!("bins of {}", count(first, paper.unit()))))
 }
 
 /// A problem reading results or drawing.
@@ -82,8 +121,16 @@ pub enum ReportError {
     /// Drawing a figure.
     #[error(transparent)]
     Plot(#[from] PlotError),
+    /// Reading the manifest.
+    #[error("cannot read {path}")]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
     /// Writing the report.
-    #[error("cannot write {path}: {source}")]
+    #[error("cannot write {path}")]
     Io {
         /// The file.
         path: PathBuf,
@@ -111,21 +158,6 @@ pub fn fixed_grid(policy: PolicyKind) -> &'static [f64] {
     }
 }
 
-/// [`fixed_grid`] of the policy named `policy`, for the command line, which
-/// has the names.
-///
-/// # Panics
-///
-/// If `policy` is not the name of a [`PolicyKind`].
-pub fn fixed_values(policy: &str) -> &'static [f64] {
-    let kind = PolicyKind::from_name(policy).unwrap_or_else(|| panic!("`{policy}` is not a policy name"));
-    fixed_grid(kind)
-}
-
-/// The names of [`PolicyKind::ALL`], in the paper's order, for the command
-/// line, which passes them on as settings (a test keeps the two equal).
-pub const POLICIES: [&str; 4] = ["egreedy", "softmax", "mbe", "vdbe-softmax"];
-
 /// The results directory of `policy`'s fixed-parameter sweep.
 fn fixed_dir(dir: &Path, policy: PolicyKind) -> PathBuf {
     dir.join(format!("fixed-{}", policy.name()))
@@ -152,13 +184,16 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
         Ok(())
     };
     let (first_lambda, last_lambda) = (lambdas[0].clone(), lambdas[lambdas.len() - 1].clone());
+    let (run_length, bin_width) = lengths(&curves, paper)?;
+    let setup = setup_line(&summary, &run_length, runs)?;
+    let curve_setup = setup_line(&summary, &bin_width, runs)?;
     match paper {
         Paper::Figure2 => {
-            let title = format!("Crawling robot, REC-local: average reward per step ({runs} runs, 95% CI bands)");
             let figure = LineFigure::new("lambda", MEAN)
                 .series("policy")
                 .panels("alpha")
-                .title(&title)
+                .title("Crawling robot, REC-local: average reward per step against λ")
+                .subtitle(&setup)
                 .x_label("λ (trace decay)")
                 .y_label("average reward per step (encoder ticks)");
             draw(
@@ -168,13 +203,14 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
                 "Figure 2: average reward per step against λ, one panel per α.".into(),
             )?;
             for lambda in [&first_lambda, &last_lambda] {
-                let title = format!("Crawling robot, REC-local, λ = {lambda}: learning curves ({runs} runs)");
+                let title = format!("Crawling robot, REC-local, λ = {lambda}: learning curves");
                 let figure = LineFigure::new(END, MEAN)
                     .series("policy")
                     .panels("alpha")
                     .filter("lambda", lambda)
                     .band(Band::sem_of(MEAN, Runs::Count(runs)))
                     .title(&title)
+                    .subtitle(&curve_setup)
                     .x_label("step")
                     .y_label("reward per step, bins of 100 steps");
                 draw(
@@ -192,22 +228,24 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
                 ("left_goal_rate", "fraction of episodes ending at the left goal", "left-goal"),
             ];
             for (metric, label, stem) in metrics {
-                let title = format!("Two-goal car, REC-global: {stem} ({runs} runs)");
+                let title = format!("Two-goal car, REC-global: {stem} against λ");
                 let figure = LineFigure::new("lambda", metric)
                     .series("policy")
                     .title(&title)
+                    .subtitle(&setup)
                     .x_label("λ (trace decay)")
                     .y_label(label);
                 let caption = format!("Figure 3: {label} against λ, with 95% confidence bands.");
                 draw(figure, &summary, &format!("fig3-{stem}-vs-lambda"), caption)?;
             }
             for lambda in [&first_lambda, &last_lambda] {
-                let title = format!("Two-goal car, REC-global, λ = {lambda}: learning ({runs} runs)");
+                let title = format!("Two-goal car, REC-global, λ = {lambda}: learning curves");
                 let figure = LineFigure::new(END, MEAN)
                     .series("policy")
                     .filter("lambda", lambda)
                     .band(Band::sem_of(MEAN, Runs::Count(runs)))
                     .title(&title)
+                    .subtitle(&curve_setup)
                     .x_label("episode")
                     .y_label("return per episode");
                 draw(
@@ -226,11 +264,14 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
         }
         let fixed = ResultsTable::summary(&fixed_dir)?;
         let fixed_runs = fixed.number(0, RUNS)? as u64;
+        let (fixed_length, _) = lengths(&ResultsTable::curves(&fixed_dir)?, paper)?;
         let (name, symbol) = (policy.name(), policy.parameter_symbol());
-        let title = format!("{}, {name}, fixed {symbol} ({fixed_runs} runs)", paper.task());
+        let title = format!("{}, {name}, fixed {symbol}", paper.task());
         let figure = LineFigure::new("lambda", MEAN)
             .series("value")
+            .series_label(symbol)
             .title(&title)
+            .subtitle(&setup_line(&fixed, &fixed_length, fixed_runs)?)
             .x_label("λ (trace decay)")
             .y_label(paper.mean_label());
         let figure = match paper {
@@ -389,13 +430,14 @@ pub struct Setup {
 /// # Errors
 ///
 /// As [`draw_figures`] and [`check_claims`]; `dir/rec/manifest.json` cannot
-/// be read, or `dir/report.md` cannot be written ([`ReportError::Io`]).
+/// be read ([`ReportError::Read`]), or `dir/report.md` cannot be written
+/// ([`ReportError::Io`]).
 pub fn write_report(dir: &Path, paper: Paper, setup: &Setup) -> Result<PathBuf, ReportError> {
     let figures = draw_figures(dir, paper)?;
     let claims = check_claims(dir, paper)?;
     let rec = ResultsTable::summary(dir.join("rec"))?;
     let manifest = fs::read_to_string(dir.join("rec").join("manifest.json"))
-        .map_err(|source| ReportError::Io { path: dir.join("rec/manifest.json"), source })?;
+        .map_err(|source| ReportError::Read { path: dir.join("rec/manifest.json"), source })?;
     let manifest: serde_json::Value = serde_json::from_str(&manifest).unwrap_or_default();
     // How long the REC experiment took: from the run's timing file; a
     // directory written before timing.json existed has it in the manifest.
@@ -505,17 +547,4 @@ fn numbers_table(rec: &ResultsTable, paper: Paper) -> Result<String, ResultsErro
         }
     }
     Ok(md)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_command_line_names_are_the_policies() {
-        assert_eq!(POLICIES, PolicyKind::ALL.map(PolicyKind::name));
-        for name in POLICIES {
-            assert_eq!(fixed_values(name), fixed_grid(PolicyKind::from_name(name).unwrap()));
-        }
-    }
 }

@@ -22,7 +22,7 @@ const POLICY: &str = "policy";
 pub enum ResultsError {
     /// The file could not be opened or is not well-formed CSV (a row of the
     /// wrong length, for instance).
-    #[error("cannot read {path}: {source}")]
+    #[error("cannot read {path}")]
     Read {
         /// The file.
         path: PathBuf,

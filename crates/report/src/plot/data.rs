@@ -64,11 +64,18 @@ impl LineFigure {
             };
             panels.push(Panel { title, lines });
         }
-        let legend = match &self.series {
-            Some(column) => series_values.iter().flatten().map(|value| label(column, value)).collect(),
-            None => Vec::new(),
+        // Numeric values name themselves (`ε = 0.01`); text values (`egreedy`)
+        // get a heading (`policy:`).
+        let (legend, legend_title) = match &self.series {
+            Some(column) => {
+                let name = self.series_label.as_deref().unwrap_or_else(|| symbol(column));
+                let values = series_values.iter().flatten();
+                let heading = values.clone().any(|value| !is_number(value)).then(|| name.to_string());
+                (values.map(|value| named(name, value)).collect(), heading)
+            }
+            None => (Vec::new(), None),
         };
-        Ok(Prepared { panels, legend, legend_title: self.series.clone() })
+        Ok(Prepared { panels, legend, legend_title })
     }
 
     /// The points of one line, sorted by x.
@@ -114,10 +121,21 @@ fn t_975_of(runs: f64) -> f64 {
 
 /// `α = 0.1` for `alpha`, `0.1`; the value alone for text values.
 pub(super) fn label(column: &str, value: &str) -> String {
-    if value.trim().parse::<f64>().is_err() {
-        return value.into();
-    }
-    let symbol = match column {
+    named(symbol(column), value)
+}
+
+/// `name = value` for a numeric value; a text value alone.
+fn named(name: &str, value: &str) -> String {
+    if is_number(value) { format!("{name} = {value}") } else { value.into() }
+}
+
+fn is_number(value: &str) -> bool {
+    value.trim().parse::<f64>().is_ok()
+}
+
+/// The symbol of a settings column (`α` for `alpha`), else the column name.
+fn symbol(column: &str) -> &str {
+    match column {
         "alpha" => "α",
         "lambda" => "λ",
         "gamma" => "γ",
@@ -125,8 +143,7 @@ pub(super) fn label(column: &str, value: &str) -> String {
         "tau" => "τ",
         "mu" => "μ",
         other => other,
-    };
-    format!("{symbol} = {value}")
+    }
 }
 
 /// The settings columns (those before `runs` in a summary, before `bin` in
@@ -187,5 +204,22 @@ mod tests {
         assert_eq!(label("alpha", "0.1"), "α = 0.1");
         assert_eq!(label("policy", "softmax"), "softmax");
         assert_eq!(label("seed", "3"), "seed = 3");
+    }
+
+    fn legend(figure: &LineFigure, csv: &str) -> (Vec<String>, Option<String>) {
+        let prepared = figure.prepare(&ResultsTable::parse("summary.csv", csv).unwrap()).unwrap();
+        (prepared.legend, prepared.legend_title)
+    }
+
+    #[test]
+    fn numeric_series_name_themselves_and_text_series_get_a_heading() {
+        let fixed = "lambda,value,mean\n0,0.01,1\n0,0.5,2\n";
+        let figure = LineFigure::new("lambda", "mean").series("value");
+        assert_eq!(legend(&figure, fixed), (vec!["value = 0.01".into(), "value = 0.5".into()], None));
+        let figure = figure.series_label("ε");
+        assert_eq!(legend(&figure, fixed), (vec!["ε = 0.01".into(), "ε = 0.5".into()], None));
+        let policies = "lambda,policy,mean\n0,egreedy,1\n0,mbe,2\n";
+        let figure = LineFigure::new("lambda", "mean").series("policy");
+        assert_eq!(legend(&figure, policies), (vec!["egreedy".into(), "mbe".into()], Some("policy".into())));
     }
 }

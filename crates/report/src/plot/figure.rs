@@ -90,7 +90,8 @@ impl Band {
 
 /// A line figure: one line per value of the `series` column with a shaded
 /// band, in one panel per value of the `panels` column, side by side, sharing
-/// the y axis range, with one legend below the panels.
+/// the y axis range, with one legend below the panels; a title and an
+/// optional subtitle above them.
 ///
 /// The fields can be set directly or with the builder methods.
 ///
@@ -117,12 +118,19 @@ pub struct LineFigure {
     pub band: Band,
     /// One line per distinct value of this column (one line if `None`).
     pub series: Option<String>,
+    /// What the legend calls the series column (`None`: its name, or its
+    /// symbol for the settings `alpha`, `lambda`, …): numeric values are
+    /// listed as `ε = 0.01`, text values under the heading `policy:`.
+    pub series_label: Option<String>,
     /// One panel per distinct value of this column (one panel if `None`).
     pub panels: Option<String>,
     /// Only rows where each (column, value) matches (see [`ResultsTable::filter`]).
     pub filters: Vec<(String, String)>,
     /// Figure title, above the panels.
     pub title: String,
+    /// A second, smaller line under the title (none if empty): the setup,
+    /// what the bands are.
+    pub subtitle: String,
     /// x axis label, with units.
     pub x_label: String,
     /// y axis label, with units.
@@ -131,16 +139,18 @@ pub struct LineFigure {
 
 impl LineFigure {
     /// A figure of `y` against `x`: one line, one panel, [`Band::Auto`], no
-    /// filters, no title, the axes labelled with the column names.
+    /// filters, no title or subtitle, the axes labelled with the column names.
     pub fn new(x: &str, y: &str) -> Self {
         Self {
             x: x.into(),
             y: y.into(),
             band: Band::Auto,
             series: None,
+            series_label: None,
             panels: None,
             filters: Vec::new(),
             title: String::new(),
+            subtitle: String::new(),
             x_label: x.into(),
             y_label: y.into(),
         }
@@ -149,6 +159,13 @@ impl LineFigure {
     /// One line per value of `column`.
     pub fn series(mut self, column: &str) -> Self {
         self.series = Some(column.into());
+        self
+    }
+
+    /// Names the series column `label` in the legend (e.g. `ε` for the
+    /// column `value` of a fixed ε-Greedy sweep).
+    pub fn series_label(mut self, label: &str) -> Self {
+        self.series_label = Some(label.into());
         self
     }
 
@@ -173,6 +190,12 @@ impl LineFigure {
     /// Sets the figure title.
     pub fn title(mut self, title: &str) -> Self {
         self.title = title.into();
+        self
+    }
+
+    /// Sets the line under the title (the setup, what the bands are).
+    pub fn subtitle(mut self, subtitle: &str) -> Self {
+        self.subtitle = subtitle.into();
         self
     }
 

@@ -24,11 +24,13 @@ impl LineFigure {
     fn render<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>, data: &Prepared) -> DrawResult<DB> {
         root.fill(&WHITE)?;
         let root = root.margin(8, 0, 0, 0);
-        let body = if self.title.is_empty() {
-            root.clone()
-        } else {
-            root.titled(&self.title, (FONT_FAMILY, 28).into_font().color(&BLACK))?
-        };
+        let mut body = root.clone();
+        if !self.title.is_empty() {
+            body = body.titled(&self.title, (FONT_FAMILY, 28).into_font().color(&BLACK))?;
+        }
+        if !self.subtitle.is_empty() {
+            body = body.titled(&self.subtitle, (FONT_FAMILY, 18).into_font().color(&RGBColor(64, 64, 64)))?;
+        }
         let legend_style = || TextStyle::from((FONT_FAMILY, 17).into_font()).color(&BLACK);
         let rows = legend_rows(&body, data, &legend_style())?;
         let legend_height = if rows.is_empty() { 0 } else { 14 + 28 * rows.len() as i32 };

@@ -133,7 +133,7 @@ pub enum PlotError {
         cols: usize,
     },
     /// The output directory could not be created.
-    #[error("cannot create {path}: {source}")]
+    #[error("cannot create {path}")]
     Io {
         /// The directory.
         path: PathBuf,
