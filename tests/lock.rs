@@ -12,8 +12,9 @@ use std::time::{Duration, Instant};
 use predicates::prelude::*;
 use tempfile::TempDir;
 
-/// Long enough (seconds in a debug build) for the others to start meanwhile.
-const LONG: [&str; 6] = ["--runs", "16", "--set", "run.steps=1000", "--threads", "1"];
+/// Long enough (seconds: the core is optimised in test builds too, see
+/// Cargo.toml) for the others to start meanwhile.
+const LONG: [&str; 6] = ["--runs", "16", "--set", "run.steps=10000", "--threads", "1"];
 
 fn assert_same_results(a: &Path, b: &Path) {
     for name in ["summary.csv", "curves.csv", "states.csv"] {
