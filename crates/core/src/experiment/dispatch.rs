@@ -251,20 +251,21 @@ impl Registry {
     /// A name already taken, or a setting outside `[environment]` or equal
     /// to a built-in task's setting path (with a different declaration).
     pub fn register<G: CustomEnvironment>(&mut self) -> Result<&mut Self, RegistryError> {
-        let decl: &'static EnvironmentDecl = Box::leak(Box::new(G::DECL));
-        if self.environment(decl.name).is_some() {
-            return Err(RegistryError::NameTaken(decl.name));
+        let name = G::DECL.name;
+        if self.environment(name).is_some() {
+            return Err(RegistryError::NameTaken(name));
         }
-        let builtin: Vec<&'static Setting> =
-            EnvironmentKind::ALL.iter().flat_map(|k| k.decl().settings.iter().copied()).collect();
-        for setting in decl.settings {
+        let builtin = EnvironmentKind::all_settings();
+        for setting in G::DECL.settings {
             if !setting.path.starts_with("environment.") {
-                return Err(RegistryError::OutsideSection { name: decl.name, path: setting.path });
+                return Err(RegistryError::OutsideSection { name, path: setting.path });
             }
             if builtin.iter().any(|b| b.path == setting.path && *b != *setting) {
-                return Err(RegistryError::SettingTaken { name: decl.name, path: setting.path });
+                return Err(RegistryError::SettingTaken { name, path: setting.path });
             }
         }
+        // Leaked only once accepted: a refused registration keeps nothing.
+        let decl: &'static EnvironmentDecl = Box::leak(Box::new(G::DECL));
         let entry = CustomEntry { decl, run: run_custom::<G>, check: check_custom::<G> };
         self.custom.push(Box::leak(Box::new(entry)));
         Ok(self)
@@ -286,8 +287,7 @@ impl Registry {
     /// registration order.
     pub fn custom_settings(&self) -> Vec<&'static Setting> {
         let mut settings: Vec<&'static Setting> = Vec::new();
-        let builtin: Vec<&'static Setting> =
-            EnvironmentKind::ALL.iter().flat_map(|k| k.decl().settings.iter().copied()).collect();
+        let builtin = EnvironmentKind::all_settings();
         for setting in self.custom.iter().flat_map(|e| e.decl.settings.iter().copied()) {
             if !builtin.iter().chain(&settings).any(|s| s.path == setting.path) {
                 settings.push(setting);

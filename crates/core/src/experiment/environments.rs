@@ -304,6 +304,18 @@ impl EnvironmentKind {
         }
     }
 
+    /// Every built-in task's settings, each once (a setting several tasks
+    /// read, like `environment.bins`, at its first), in declaration order.
+    pub fn all_settings() -> Vec<&'static Setting> {
+        let mut all: Vec<&'static Setting> = Vec::new();
+        for setting in Self::ALL.iter().flat_map(|k| k.decl().settings.iter().copied()) {
+            if !all.iter().any(|s| s.path == setting.path) {
+                all.push(setting);
+            }
+        }
+        all
+    }
+
     /// The task named `name`, if it is built in.
     pub fn from_name(name: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|k| k.decl().name == name)

@@ -88,14 +88,8 @@ pub const CURVE_BIN: Setting = Setting {
 pub fn cell_settings() -> Vec<&'static Setting> {
     use super::environments::EnvironmentKind;
     use super::policies::BOLTZMANN_TEMPERATURE;
-    // The tasks' settings in the order of their declarations, each once (a
-    // setting several tasks read, like `environment.bins`, at its first).
     let mut all: Vec<&'static Setting> = vec![&ENVIRONMENT_KIND];
-    for setting in EnvironmentKind::ALL.iter().flat_map(|k| k.decl().settings.iter().copied()) {
-        if !all.iter().any(|s| s.path == setting.path) {
-            all.push(setting);
-        }
-    }
+    all.extend(EnvironmentKind::all_settings());
     all.extend([
         &EXPLORATION_POLICY,
         &EXPLORATION_CONTROL,
