@@ -38,7 +38,7 @@ pub(crate) fn check_table(states: usize, actions: usize) -> Result<usize, Parame
             name: "num_states × num_actions",
             value: states as f64 * actions as f64,
             allowed: format!(
-                "at most {} state-action pairs (the trace list indexes them with 32 bits)",
+                "at most {} state-action pairs (a Q table of more would need over 32 GiB)",
                 TraceList::MAX_PAIRS
             ),
         }),

@@ -71,10 +71,11 @@ fn assert_same<P: Policy + std::fmt::Debug, C: ExplorationControl + std::fmt::De
 
 /// Chain (one action, so every step is greedy and nothing is drawn), α = 0.5,
 /// γ = 0.5, λ = 1 (γλ = 0.5), ε fixed at 0:
-///   s0: Δ = 1 + 0.5·0 − 0 = 1, α·Δ = 0.5: Q0 = 0.5; e0 → 0.5.
-///   s1: Δ = 2 + 0.5·0 − 0 = 2, α·Δ = 1: Q0 += 1·0.5 → 1, Q1 = 1; e0 → 0.25, e1 → 0.5.
-///   s2 (terminal): Δ = 4 − 0 = 4, α·Δ = 2: Q0 += 2·0.25 → 1.5, Q1 += 2·0.5 → 2,
-///   Q2 = 2; traces 0.125, 0.25, 0.5.
+///   s0: Δ = 1 + 0.5·0 − 0 = 1, α·Δ = 0.5: Q0 = 0.5; e0 = 1.
+///   s1: e0 decays to 0.5; Δ = 2 + 0.5·0 − 0 = 2, α·Δ = 1: Q0 += 1·0.5 → 1, Q1 = 1.
+///   s2 (terminal): e0 → 0.25, e1 → 0.5; Δ = 4 − 0 = 4, α·Δ = 2: Q0 += 2·0.25 → 1.5,
+///   Q1 += 2·0.5 → 2, Q2 = 2; the list holds 0.25, 0.5, 1 (the next step would
+///   decay them first).
 /// The same by act/learn as by run_episode.
 #[test]
 fn act_and_learn_give_the_hand_computed_episode_of_run_episode() {
@@ -101,7 +102,7 @@ fn act_and_learn_give_the_hand_computed_episode_of_run_episode() {
     assert_eq!(episode_return, 7.0);
     assert_eq!(&learner.agent.table()[..3], &[1.5, 2.0, 2.0]);
     let traces: Vec<f64> = learner.agent.traces().entries().iter().map(|e| e.trace).collect();
-    assert_eq!(traces, [0.125, 0.25, 0.5]);
+    assert_eq!(traces, [0.25, 0.5, 1.0]);
 
     let mut looped = Learner::for_env(&env, params, EpsilonGreedy::new(1), Fixed::new(0.0)).unwrap();
     let mut rng2 = run_rng(3, 0, 0);
@@ -181,10 +182,11 @@ fn act_and_learn_equal_run_episode_with_rec_global() {
 /// (α = 0.5, λ = 0.75 here), on two traced pairs. Given λ = 0.5, α = 0.25,
 /// γ = 0.5 (γλ = 0.25), 3 states × 2 actions, Q ≡ 0:
 ///   (s0,a0), r = 4, s' = 1: tie → greedy. Δ = 4 + 0.5·0 − 0 = 4.
-///     Q(0,0) += 0.25·4·1 = 1; e(0,0) → 0.25.
-///   (s1,a1), r = 2, s' = 2: tie → greedy. Δ = 2 + 0.5·0 − 0 = 2, α·Δ = 0.5.
+///     Q(0,0) += 0.25·4·1 = 1; e(0,0) = 1.
+///   (s1,a1), r = 2, s' = 2: tie → greedy. e(0,0) decays to 0.25 first.
+///     Δ = 2 + 0.5·0 − 0 = 2, α·Δ = 0.5.
 ///     Q(0,0) += 0.5·0.25 = 0.125 → 1.125; Q(1,1) += 0.5·1 = 0.5.
-///     e(0,0) → 0.0625, e(1,1) → 0.25.
+///     The list holds e(0,0) = 0.25, e(1,1) = 1, undecayed until the next step.
 /// (With the parameters' λ, α the first step alone would give Q(0,0) = 2.)
 #[test]
 fn learn_uses_the_given_lambda_and_alpha_on_two_traced_pairs() {
@@ -197,8 +199,8 @@ fn learn_uses_the_given_lambda_and_alpha_on_two_traced_pairs() {
     assert_eq!(agent.value(0, 0), 1.125);
     assert_eq!(agent.value(1, 1), 0.5);
     assert_eq!(agent.traces().len(), 2);
-    assert_eq!(agent.traces().trace(0), 0.0625, "e(0,0)");
-    assert_eq!(agent.traces().trace(3), 0.25, "e(1,1)");
+    assert_eq!(agent.traces().trace(0), 0.25, "e(0,0)");
+    assert_eq!(agent.traces().trace(3), 1.0, "e(1,1)");
     assert_eq!(changes, [(0, 1.0), (0, 0.125), (1, 0.5)], "α·Δ·e of every credited pair");
     assert_eq!(agent.params(), &params, "the parameters are untouched");
 }

@@ -53,15 +53,18 @@ fn pair(s: usize, a: usize) -> usize {
 ///   Δ = 4 + 0.5·0 − 0 = 4. Q(0,0) += 0.5·4·1 = 2.
 ///   e(0,0): 1 → 0.375.
 /// Step B: (s1,a1), r = 0, s' = 2. Q(1,·) = [0,0], tie → greedy.
+///   e(0,0) decays: 1 → 0.375; e(1,1) = 1.
 ///   Δ = 0 + 0.5·max Q(2,·) − 0 = 0: no value changes.
-///   e(0,0): 0.375 → 0.140625; e(1,1): 1 → 0.375.
 /// Step C: (s2,a0), r = 0, s' = 0. Q(2,·) = [0,0], tie → greedy.
+///   decay first: e(0,0) = 0.140625, e(1,1) = 0.375.
 ///   Δ = 0 + 0.5·max Q(0,·) − Q(2,0) = 0.5·2 − 0 = 1; α·Δ = 0.5.
 ///   Q(0,0) += 0.5·0.140625 = 0.0703125 → 2.0703125
 ///   Q(1,1) += 0.5·0.375    = 0.1875    → 0.1875
 ///   Q(2,0) += 0.5·1        = 0.5       → 0.5
-///   decay: e(0,0) = 0.052734375, e(1,1) = 0.140625, e(2,0) = 0.375.
+///   e(2,0) = 1.
 /// Every trace so far is ≥ Θ = 0.03, so all three entries are still listed.
+/// The list holds the traces as this last step set them; the next step
+/// decays them first (by γλ = 0.375: 0.052734375, 0.140625, 0.375).
 fn three_entry_agent(zero_other_traces: bool) -> QLambda {
     let mut agent = QLambda::new(5, NA, params(0.03, zero_other_traces)).unwrap();
     assert_eq!(learn(&mut agent, &tr(0, 0, 4.0, 1, false), |_, _| {}), 4.0);
@@ -81,22 +84,24 @@ fn setup_has_three_traced_entries_with_hand_values() {
     }
     let t = agent.traces();
     assert_eq!(t.len(), 3);
-    close(t.trace(pair(0, 0)), 0.052734375, "e(0,0)");
-    close(t.trace(pair(1, 1)), 0.140625, "e(1,1)");
-    close(t.trace(pair(2, 0)), 0.375, "e(2,0)");
+    close(t.trace(pair(0, 0)), 0.140625, "e(0,0)");
+    close(t.trace(pair(1, 1)), 0.375, "e(1,1)");
+    close(t.trace(pair(2, 0)), 1.0, "e(2,0)");
 }
 
 /// Step D, greedy, on top of the three-entry list:
 /// (s3,a1), r = 3, s' = 2. Q(3,·) = [0,0], tie → greedy.
 ///   Δ = 3 + 0.5·max Q(2,·) − Q(3,1) = 3 + 0.5·0.5 − 0 = 3.25; α·Δ = 1.625.
-///   list before crediting: (0,0) 0.052734375, (1,1) 0.140625, (2,0) 0.375, (3,1) 1.
+///   the list decays by γλ = 0.375 first, then (3,1) joins:
+///   (0,0) 0.052734375, (1,1) 0.140625, (2,0) 0.375, (3,1) 1 (all ≥ Θ = 0.03).
 ///   Q(0,0) += 1.625·0.052734375 = 0.085693359375 → 2.156005859375
 ///   Q(1,1) += 1.625·0.140625    = 0.228515625    → 0.416015625
 ///   Q(2,0) += 1.625·0.375       = 0.609375       → 1.109375
 ///   Q(3,1) += 1.625·1           = 1.625          → 1.625
-///   decay e ← 0.375·e:
+/// Step E, greedy: (s4,a0), r = 0, s' = 4, Δ = 0 + 0.5·0 − 0 = 0 (no value
+/// changes). Its pass decays the list:
 ///   e(0,0) = 0.019775390625 < Θ = 0.03 → removed
-///   e(1,1) = 0.052734375, e(2,0) = 0.140625, e(3,1) = 0.375 → kept.
+///   e(1,1) = 0.052734375, e(2,0) = 0.140625, e(3,1) = 0.375 → kept; e(4,0) = 1.
 #[test]
 fn greedy_step_credits_all_traced_pairs_decays_and_drops_below_threshold() {
     let mut agent = three_entry_agent(false);
@@ -113,16 +118,9 @@ fn greedy_step_credits_all_traced_pairs_decays_and_drops_below_threshold() {
     }
 
     let t = agent.traces();
-    assert_eq!(t.len(), 3, "exactly one entry (0,0) falls under Θ: {:?}", t.entries());
-    assert_eq!(t.trace(pair(0, 0)), 0.0, "e(0,0) = 0.0198 < Θ must be removed");
-    assert!(t.entries().iter().all(|e| e.pair != pair(0, 0)));
-    close(t.trace(pair(1, 1)), 0.052734375, "e(1,1)");
-    close(t.trace(pair(2, 0)), 0.140625, "e(2,0)");
-    close(t.trace(pair(3, 1)), 0.375, "e(3,1)");
-    // entries() and trace() agree
-    for e in t.entries() {
-        assert_eq!(e.trace, t.trace(e.pair));
-    }
+    assert_eq!(t.len(), 4, "all four are still ≥ Θ: {:?}", t.entries());
+    close(t.trace(pair(0, 0)), 0.052734375, "e(0,0)");
+    close(t.trace(pair(3, 1)), 1.0, "e(3,1)");
 
     // on_update: (state, α·Δ·e) for every changed value.
     let mut got = changes.clone();
@@ -133,6 +131,18 @@ fn greedy_step_credits_all_traced_pairs_decays_and_drops_below_threshold() {
         assert_eq!(*gs, ws);
         close(*gc, wc, "α·Δ·e passed to on_update");
     }
+
+    assert_eq!(learn(&mut agent, &tr(4, 0, 0.0, 4, false), |_, _| {}), 0.0, "Δ of step E");
+    let t = agent.traces();
+    assert_eq!(t.len(), 4, "exactly one entry (0,0) falls under Θ: {:?}", t.entries());
+    assert_eq!(t.trace(pair(0, 0)), 0.0, "e(0,0) = 0.0198 < Θ must be removed");
+    assert!(t.entries().iter().all(|e| e.pair != pair(0, 0)));
+    close(t.trace(pair(1, 1)), 0.052734375, "e(1,1)");
+    close(t.trace(pair(2, 0)), 0.140625, "e(2,0)");
+    close(t.trace(pair(3, 1)), 0.375, "e(3,1)");
+    close(t.trace(pair(4, 0)), 1.0, "e(4,0)");
+    let order: Vec<usize> = t.entries().iter().map(|e| e.pair).collect();
+    assert_eq!(order, [pair(1, 1), pair(2, 0), pair(3, 1), pair(4, 0)], "entries keep their order");
 }
 
 /// Non-greedy step on top of the three-entry list:
@@ -159,13 +169,16 @@ fn non_greedy_step_updates_only_the_taken_pair_and_clears_the_list() {
 }
 
 /// Scenario for replacing traces (3 states, 2 actions, default Θ = 0.001):
-/// Step 0: (s1,a0), r = 0, s' = 0: Q ≡ 0 → greedy, Δ = 0. e(1,0) = 0.375.
+/// (The list holds the traces as each step set them; the next step decays
+/// them by γλ = 0.375 first.)
+/// Step 0: (s1,a0), r = 0, s' = 0: Q ≡ 0 → greedy, Δ = 0. e(1,0) = 1.
 /// Step 1: (s0,a0), r = 0, s' = 1: tie → greedy, Δ = 0.
-///   e(1,0) = 0.140625, e(0,0) = 0.375.
+///   e(1,0) = 0.375, e(0,0) = 1.
 /// Step 2: (s0,a1), r = 0, s' = 1: tie → greedy, Δ = 0.
-///   e(1,0) = 0.052734375, e(0,0) = 0.140625, e(0,1) = 0.375.
+///   e(1,0) = 0.140625, e(0,0) = 0.375, e(0,1) = 1.
 ///   (with zero_other_traces = true the visit of (0,1) removes e(0,0) instead)
 /// Step 3: (s0,a0) again, r = 2, s' = 1 (Q(1,·) ≡ 0), tie → greedy. Δ = 2, α·Δ = 1.
+///   decay: e(1,0) = 0.052734375, e(0,0) = 0.140625, e(0,1) = 0.375;
 ///   replacing: e(0,0) ← 1 (accumulating would give 1.140625).
 fn replacing_scenario(zero_other_traces: bool) -> QLambda {
     let mut agent = QLambda::new(3, NA, params(0.001, zero_other_traces)).unwrap();
@@ -173,15 +186,15 @@ fn replacing_scenario(zero_other_traces: bool) -> QLambda {
     learn(&mut agent, &tr(0, 0, 0.0, 1, false), |_, _| {});
     learn(&mut agent, &tr(0, 1, 0.0, 1, false), |_, _| {});
     let t = agent.traces();
-    close(t.trace(pair(1, 0)), 0.052734375, "e(1,0) before revisit");
-    close(t.trace(pair(0, 1)), 0.375, "e(0,1) before revisit");
+    close(t.trace(pair(1, 0)), 0.140625, "e(1,0) before revisit");
+    close(t.trace(pair(0, 1)), 1.0, "e(0,1) before revisit");
     if zero_other_traces {
         // step 2 visited (0,1), which zeroed e(0,0)
         assert_eq!(t.len(), 2, "{:?}", t.entries());
         assert_eq!(t.trace(pair(0, 0)), 0.0, "e(0,0) zeroed by the visit of (0,1)");
     } else {
         assert_eq!(t.len(), 3, "{:?}", t.entries());
-        close(t.trace(pair(0, 0)), 0.140625, "e(0,0) before revisit");
+        close(t.trace(pair(0, 0)), 0.375, "e(0,0) before revisit");
     }
     assert_eq!(learn(&mut agent, &tr(0, 0, 2.0, 1, false), |_, _| {}), 2.0);
     agent
@@ -190,7 +203,7 @@ fn replacing_scenario(zero_other_traces: bool) -> QLambda {
 /// Default (other actions' traces kept):
 ///   Q(0,0) += 1·1 = 1 (not 1.140625); Q(0,1) += 1·0.375 = 0.375;
 ///   Q(1,0) += 1·0.052734375.
-///   decay: e(0,0) = 0.375, e(0,1) = 0.140625, e(1,0) = 0.019775390625.
+///   list: e(1,0) = 0.052734375, e(0,0) = 1 (in place), e(0,1) = 0.375.
 #[test]
 fn revisit_resets_trace_to_one_and_keeps_other_actions_by_default() {
     let agent = replacing_scenario(false);
@@ -199,15 +212,17 @@ fn revisit_resets_trace_to_one_and_keeps_other_actions_by_default() {
     close(agent.value(1, 0), 0.052734375, "Q(1,0)");
     let t = agent.traces();
     assert_eq!(t.len(), 3, "revisit must not add a duplicate entry: {:?}", t.entries());
-    close(t.trace(pair(0, 0)), 0.375, "e(0,0) = γλ·1");
-    close(t.trace(pair(0, 1)), 0.140625, "e(0,1) left alone, then decayed");
-    close(t.trace(pair(1, 0)), 0.019775390625, "e(1,0)");
+    close(t.trace(pair(0, 0)), 1.0, "e(0,0) replaced by 1");
+    close(t.trace(pair(0, 1)), 0.375, "e(0,1) left alone, decayed");
+    close(t.trace(pair(1, 0)), 0.052734375, "e(1,0)");
+    let order: Vec<usize> = t.entries().iter().map(|e| e.pair).collect();
+    assert_eq!(order, [pair(1, 0), pair(0, 0), pair(0, 1)], "the revisited pair stays in its place");
 }
 
 /// zero_other_traces = true: at step 3, e(0,1) is removed before crediting;
 /// traces of other states (e(1,0)) stay.
 ///   Q(0,0) += 1; Q(0,1) stays 0; Q(1,0) += 0.052734375.
-///   decay: e(0,0) = 0.375, e(1,0) = 0.019775390625.
+///   list: e(1,0) = 0.052734375, e(0,0) = 1.
 #[test]
 fn zero_other_traces_removes_other_actions_of_the_same_state_only() {
     let agent = replacing_scenario(true);
@@ -217,8 +232,8 @@ fn zero_other_traces_removes_other_actions_of_the_same_state_only() {
     let t = agent.traces();
     assert_eq!(t.len(), 2, "{:?}", t.entries());
     assert_eq!(t.trace(pair(0, 1)), 0.0);
-    close(t.trace(pair(0, 0)), 0.375, "e(0,0)");
-    close(t.trace(pair(1, 0)), 0.019775390625, "e(1,0)");
+    close(t.trace(pair(0, 0)), 1.0, "e(0,0)");
+    close(t.trace(pair(1, 0)), 0.052734375, "e(1,0)");
 }
 
 #[test]
@@ -253,10 +268,10 @@ fn terminal_successor_does_not_bootstrap() {
 ///   (s0,a1), r = 2, terminal: Q(0,1) = 0 < 1 → non-greedy, Δ = 2, Q(0,1) = 1.
 /// begin_episode, then
 ///   (s1,a0), r = 0, s' = 0: tie → greedy; Δ = 0 + 0.5·1 − 0 = 0.5;
-///   Q(1,0) = 0.25; e(1,0) = 0.375.
+///   Q(1,0) = 0.25; e(1,0) = 1.
 ///   (s0,a1), r = 3, terminal: Q(0,1) = 1 == max = 1 → greedy (tie).
-///   Δ = 3 − 1 = 2, α·Δ = 1: Q(0,1) = 2, Q(1,0) = 0.25 + 0.375 = 0.625;
-///   list kept: e(1,0) = 0.140625, e(0,1) = 0.375.
+///   e(1,0) decays to 0.375; Δ = 3 − 1 = 2, α·Δ = 1: Q(0,1) = 2,
+///   Q(1,0) = 0.25 + 0.375 = 0.625; list kept: e(1,0) = 0.375, e(0,1) = 1.
 /// Treating the tie as non-greedy would leave Q(1,0) = 0.25 and an empty list.
 #[test]
 fn tied_action_counts_as_greedy() {
@@ -275,8 +290,8 @@ fn tied_action_counts_as_greedy() {
     assert_eq!(agent.value(0, 0), 1.0);
     let t = agent.traces();
     assert_eq!(t.len(), 2);
-    close(t.trace(pair(1, 0)), 0.140625, "e(1,0)");
-    close(t.trace(pair(0, 1)), 0.375, "e(0,1)");
+    close(t.trace(pair(1, 0)), 0.375, "e(1,0)");
+    close(t.trace(pair(0, 1)), 1.0, "e(0,1)");
     changes.sort_by(|x, y| x.partial_cmp(y).unwrap());
     assert_eq!(changes.len(), 2);
     assert_eq!(changes[0].0, 0);
@@ -508,5 +523,5 @@ fn episode_start_clears_the_trace_list() {
     assert_eq!(learner.agent.value(1, 0), 2.0, "Q1 must not be credited by a stale trace");
     assert_eq!(learner.agent.value(2, 0), 2.0, "Q2 must not be credited by a stale trace");
     assert_eq!(learner.agent.traces().len(), 1);
-    close(learner.agent.traces().trace(0), 0.5, "e0");
+    close(learner.agent.traces().trace(0), 1.0, "e0 as the step set it");
 }

@@ -207,11 +207,21 @@ impl QLambda {
 
     /// One learning step, A1:14-31, with this step's trace decay `lambda`
     /// and step size `alpha` (the values the learner's λ and α slots
-    /// produced; [`QLambdaParams`]' `lambda` and `alpha` are not read here).
-    /// Returns the TD error Δ.
+    /// produced for the state `t` starts in; [`QLambdaParams`]' `lambda` and
+    /// `alpha` are not read here). Returns the TD error Δ.
     ///
-    /// `on_update(s_e, α·Δ·e(s_e,a_e))` is called for every value it changes,
-    /// with the change; VDBE-Softmax adapts its ε(s_e) from it (Eq. 7).
+    /// - `lambda` is λ(s_t): the traces left by the earlier steps decay by
+    ///   γ·λ(s_t) before this step credits them. Algorithm 1 decays them at
+    ///   the end of the previous step (A1:24) with the same λ; deferring the
+    ///   decay to here gives the state-dependent λ(s′) of docs/MODEL.md §6,
+    ///   and with a fixed λ the same numbers.
+    /// - `alpha` is the step size of the visited pair: its trace entry keeps
+    ///   it, and every later credit to that pair uses it (per-pair α,
+    ///   docs/MODEL.md §6).
+    ///
+    /// `on_update(s_e, α_e·Δ·e(s_e,a_e))` is called for every value it
+    /// changes, with the change; VDBE-Softmax adapts its ε(s_e) from it
+    /// (Eq. 7).
     ///
     /// # Panics
     ///
@@ -233,22 +243,18 @@ impl QLambda {
         // A1:15 — Δ ← r + γ·max_b Q(s',b) − Q(s,a)
         let td_error = self.target(t.reward, t.next_state, t.terminal) - self.q[pair];
 
-        // A1:17 — e(s,a) ← 1 (replacing)
-        if zero_other_traces {
-            for other in (t.state * n..(t.state + 1) * n).filter(|&p| p != pair) {
-                self.traces.remove(other);
-            }
-        }
-        self.traces.replace(pair);
-
         // A1:18-19 — greedy test on the values before this update; ties count.
         let greedy = self.q[pair] == self.max_value(t.state);
 
         if greedy {
-            // A1:20-27 — credit every traced pair, decay, drop traces below Θ.
+            // A1:17 and A1:20-27 in one pass — the earlier traces decay by
+            // γ·λ(s_t) and those below Θ leave; e(s,a) ← 1 (replacing, the
+            // state's other actions zeroed if so configured); every traced
+            // pair is credited with its own α.
+            let row = zero_other_traces.then(|| t.state * n..(t.state + 1) * n);
             let q = &mut self.q;
-            self.traces.credit_and_decay(gamma * lambda, trace_threshold, |p, trace| {
-                let change = alpha * td_error * trace;
+            self.traces.decay_replace_credit(gamma * lambda, trace_threshold, pair, alpha, row, |p, alpha_p, trace| {
+                let change = alpha_p * td_error * trace;
                 q[p] += change;
                 on_update(p / actions, change);
             });

@@ -1,7 +1,6 @@
 //! The sparse eligibility-trace list of Algorithm 1.
 
-/// Marks a state-action pair that has no entry in the list.
-const ABSENT: u32 = u32::MAX;
+use std::ops::Range;
 
 /// One entry `(s_e, a_e) ↦ e(s_e, a_e)` of the trace list.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -10,35 +9,46 @@ pub struct TraceEntry {
     pub pair: usize,
     /// Its eligibility `e(s_e, a_e)`.
     pub trace: f64,
+    /// The step size α drawn at the pair's last visit: the pair's updates
+    /// use it while it stays traced (docs/MODEL.md §6, per-pair α). With a
+    /// fixed α it is that α.
+    pub alpha: f64,
 }
 
 /// Eligibility traces kept as a short list of the pairs that have one.
 ///
 /// Only pairs with `e ≥ Θ` are stored, so a step costs time in proportion to
-/// the list, not the table. A slot index per pair gives O(1) lookup, which
-/// the replacing rule `e(s,a) ← 1` needs. Entries stay in insertion order, so
+/// the list, not the table. Entries stay in the order they were added, so
 /// every pass over the list is deterministic.
+///
+/// The list holds the traces as the last step set them. Algorithm 1 decays
+/// them at the end of that step (A1:24); here the decay is applied at the
+/// start of the next greedy step, inside its one pass
+/// ([`decay_replace_credit`](Self::decay_replace_credit)), with the λ of the
+/// state that step starts in: the state-dependent λ(s′) of docs/MODEL.md §6.
+/// With a fixed λ the two orders compute the same numbers in the same order.
 ///
 /// ```
 /// use rec_lambda::agent::TraceList;
 /// let mut traces = TraceList::new(8);
-/// traces.replace(3);
-/// traces.replace(5);
-/// traces.replace(3); // already listed: reset to 1, not added twice
-/// assert_eq!(traces.len(), 2);
-/// assert_eq!(traces.trace(3), 1.0);
-/// assert_eq!(traces.trace(4), 0.0);
+/// // Three greedy steps (decay γλ = 0.5, Θ = 0.1): pairs 3, 5, then 3 again.
+/// traces.decay_replace_credit(0.5, 0.1, 3, 0.1, None, |_, _, _| {});
+/// traces.decay_replace_credit(0.5, 0.1, 5, 0.1, None, |_, _, _| {});
+/// let mut credited = Vec::new();
+/// traces.decay_replace_credit(0.5, 0.1, 3, 0.2, None, |pair, alpha, e| credited.push((pair, alpha, e)));
+/// // 3 is reset to 1 in place (replacing), with this visit's α; 5 decayed to 0.5.
+/// assert_eq!(credited, [(3, 0.2, 1.0), (5, 0.1, 0.5)]);
+/// assert_eq!((traces.len(), traces.trace(3), traces.trace(4)), (2, 1.0, 0.0));
 /// ```
 #[derive(Debug, Clone)]
 pub struct TraceList {
     entries: Vec<TraceEntry>,
-    slot: Vec<u32>,
 }
 
 impl TraceList {
-    /// The most state-action pairs a list can index: slots are 32 bits, one
-    /// value marks an absent pair.
-    pub const MAX_PAIRS: usize = ABSENT as usize - 1;
+    /// The most state-action pairs a table may have: more would need over
+    /// 32 GiB for the action values alone.
+    pub const MAX_PAIRS: usize = u32::MAX as usize - 1;
 
     /// An empty list for a table of `num_pairs` state-action pairs.
     ///
@@ -48,7 +58,7 @@ impl TraceList {
     /// ([`QLambda::new`](super::QLambda::new) refuses such a table).
     pub fn new(num_pairs: usize) -> Self {
         assert!(num_pairs <= Self::MAX_PAIRS, "at most {} state-action pairs", Self::MAX_PAIRS);
-        Self { entries: Vec::with_capacity(num_pairs.min(1024)), slot: vec![ABSENT; num_pairs] }
+        Self { entries: Vec::with_capacity(num_pairs.min(1024)) }
     }
 
     /// Number of pairs with a trace.
@@ -68,62 +78,64 @@ impl TraceList {
 
     /// `e(pair)`, 0 for a pair that is not listed.
     pub fn trace(&self, pair: usize) -> f64 {
-        match self.slot[pair] {
-            ABSENT => 0.0,
-            i => self.entries[i as usize].trace,
-        }
-    }
-
-    /// The replacing trace `e(pair) ← 1` (A1:17): reset if listed, else added.
-    pub fn replace(&mut self, pair: usize) {
-        match self.slot[pair] {
-            ABSENT => {
-                self.slot[pair] = self.entries.len() as u32;
-                self.entries.push(TraceEntry { pair, trace: 1.0 });
-            }
-            i => self.entries[i as usize].trace = 1.0,
-        }
-    }
-
-    /// Drops `pair`'s trace, if it has one.
-    pub fn remove(&mut self, pair: usize) {
-        let i = self.slot[pair];
-        if i == ABSENT {
-            return;
-        }
-        self.slot[pair] = ABSENT;
-        self.entries.remove(i as usize);
-        for (j, entry) in self.entries.iter().enumerate().skip(i as usize) {
-            self.slot[entry.pair] = j as u32;
-        }
+        self.entries.iter().find(|e| e.pair == pair).map_or(0.0, |e| e.trace)
     }
 
     /// Empties the list (A1:30, and at every episode start).
     pub fn clear(&mut self) {
-        for entry in &self.entries {
-            self.slot[entry.pair] = ABSENT;
-        }
         self.entries.clear();
     }
 
-    /// For every entry in order: `credit(pair, e)`, then `e ← decay · e`, and
-    /// the entry is dropped when `e < threshold` (A1:20-27).
+    /// A greedy step's one pass over the list, visiting `pair` with step
+    /// size `alpha`:
+    ///
+    /// 1. every listed trace decays, `e ← decay · e`, and leaves the list if
+    ///    `e < threshold` (A1:24-26, deferred from the previous step);
+    /// 2. the pairs in `row` other than `pair` leave (the visited state's
+    ///    other actions, when their traces are zeroed; `None` keeps them);
+    /// 3. `e(pair) ← 1`, tagged with `alpha` (A1:17, replacing): in place if
+    ///    it is still listed, else appended;
+    /// 4. every entry, in list order, is credited (A1:20-22):
+    ///    `credit(pair, alpha_e, e)`.
+    ///
+    /// The order of the entries, and of the credits, is that of Algorithm 1
+    /// with its decay at the end of each step.
     // Inlined into the learner's step loop (see `Learner::update`).
     #[inline(always)]
-    pub fn credit_and_decay(&mut self, decay: f64, threshold: f64, mut credit: impl FnMut(usize, f64)) {
+    pub fn decay_replace_credit(
+        &mut self,
+        decay: f64,
+        threshold: f64,
+        pair: usize,
+        alpha: f64,
+        row: Option<Range<usize>>,
+        mut credit: impl FnMut(usize, f64, f64),
+    ) {
         let mut kept = 0;
+        let mut visited = false;
         for i in 0..self.entries.len() {
-            let TraceEntry { pair, trace } = self.entries[i];
-            credit(pair, trace);
-            let trace = decay * trace;
-            if trace < threshold {
-                self.slot[pair] = ABSENT;
-            } else {
-                self.slot[pair] = kept as u32;
-                self.entries[kept] = TraceEntry { pair, trace };
-                kept += 1;
+            let TraceEntry { pair: p, trace, alpha: alpha_p } = self.entries[i];
+            let decayed = decay * trace;
+            // A pair whose decayed trace is below Θ leaves first (it would
+            // have left at the end of the previous step), even the visited
+            // one: it is appended again below, as Algorithm 1 does.
+            if decayed < threshold || (p != pair && row.as_ref().is_some_and(|r| r.contains(&p))) {
+                continue;
             }
+            let entry = if p == pair {
+                visited = true;
+                TraceEntry { pair, trace: 1.0, alpha }
+            } else {
+                TraceEntry { pair: p, trace: decayed, alpha: alpha_p }
+            };
+            self.entries[kept] = entry;
+            kept += 1;
+            credit(entry.pair, entry.alpha, entry.trace);
         }
         self.entries.truncate(kept);
+        if !visited {
+            self.entries.push(TraceEntry { pair, trace: 1.0, alpha });
+            credit(pair, alpha, 1.0);
+        }
     }
 }

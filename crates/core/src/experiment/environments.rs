@@ -18,9 +18,9 @@ use crate::env::{
 use crate::error::ParameterError;
 use crate::settings::{Lookup, Setting, SettingError, SettingType, SettingValue, Values};
 
-/// The most state-action pairs a tabular task may have: the trace list
-/// indexes them with 32 bits.
-pub const MAX_STATE_ACTION_PAIRS: u64 = u32::MAX as u64 - 1;
+/// The most state-action pairs a tabular task may have
+/// ([`TraceList::MAX_PAIRS`](crate::agent::TraceList::MAX_PAIRS)).
+pub const MAX_STATE_ACTION_PAIRS: u64 = crate::agent::TraceList::MAX_PAIRS as u64;
 
 const fn env_setting(path: &'static str, ty: SettingType, default: &'static str, doc: &'static str) -> Setting {
     Setting { path, ty, sweepable: true, default, doc, read_by: "the environment kind does not have this setting" }
