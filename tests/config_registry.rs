@@ -1,7 +1,6 @@
 //! Settings that the registry adds: REC's θ-space settings per policy, and
 //! initial action values; new settings at their defaults keep cells' keys.
 
-use rec_lambda::experiment::ControlSpec;
 use rec_lambda_sweep::config::{Experiment, Override};
 
 const FOUR_POLICIES: &str = include_str!("../experiments/crawler.toml");
@@ -16,10 +15,7 @@ fn theta_max(experiment: &Experiment, policy: &str) -> Vec<f64> {
         .cells
         .iter()
         .filter(|c| c.spec.policy.kind.name() == policy)
-        .map(|c| match c.spec.control {
-            ControlSpec::RecLocal(rec) | ControlSpec::RecGlobal(rec) => rec.bounds.theta_max,
-            ControlSpec::Fixed { .. } => panic!("REC cells only"),
-        })
+        .map(|c| c.spec.control.rec().expect("REC cells only").bounds.theta_max)
         .collect()
 }
 

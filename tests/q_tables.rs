@@ -91,10 +91,13 @@ struct Direct<'a, E> {
 
 impl<E: Environment> LearnerVisitor for Direct<'_, E> {
     type Output = Vec<f64>;
-    fn visit<P: Policy + Clone + Send + Sync, C: ExplorationControl + Clone + Send + Sync>(
-        mut self,
-        mut learner: Learner<P, C>,
-    ) -> Vec<f64> {
+    fn visit<P, C, L, A>(mut self, mut learner: Learner<P, C, L, A>) -> Vec<f64>
+    where
+        P: Policy + Clone + Send + Sync + 'static,
+        C: ExplorationControl + Clone + Send + Sync + 'static,
+        L: ExplorationControl + Clone + Send + Sync + 'static,
+        A: ExplorationControl + Clone + Send + Sync + 'static,
+    {
         let mut rng = run_rng(self.seed, self.cell.key(), self.run);
         match self.cell.horizon {
             Horizon::Steps { steps } => learner.run_continuing(&mut self.env, steps, &mut rng, |_, _| {}).unwrap(),

@@ -10,7 +10,9 @@ use std::hint::black_box;
 use rec_lambda::agent::QLambdaParams;
 use rec_lambda::control::RecParams;
 use rec_lambda::env::{CliffWalkingSettings, FrozenLakeSettings, MOUNTAIN_CAR_BINS, TaxiSettings, TwoGoalSettings};
-use rec_lambda::experiment::{CellSpec, ControlSpec, EnvironmentSpec, Horizon, PolicyKind, PolicySpec, run_cell};
+use rec_lambda::experiment::{
+    CellSpec, ControlSpec, EnvironmentSpec, Horizon, MetaSpec, PolicyKind, PolicySpec, run_cell,
+};
 
 const STEPS: u64 = 100_000;
 
@@ -22,6 +24,7 @@ fn crawler(kind: PolicyKind) -> CellSpec {
         control: ControlSpec::RecLocal(RecParams::defaults(kind.scale(), 1.0)),
         horizon: Horizon::Steps { steps: STEPS },
         curve_bin: 100,
+        meta: MetaSpec::default(),
     }
 }
 
@@ -36,6 +39,7 @@ fn two_goal_car(kind: PolicyKind) -> CellSpec {
         control: ControlSpec::RecGlobal(RecParams::defaults(kind.scale(), 0.5)),
         horizon: Horizon::Episodes { episodes: 100, max_steps: 1000 },
         curve_bin: 1,
+        meta: MetaSpec::default(),
     }
 }
 
@@ -49,6 +53,7 @@ fn toy_text(environment: EnvironmentSpec, alpha: f64, gamma: f64, episodes: u64,
         control: ControlSpec::RecLocal(RecParams::defaults(kind.scale(), alpha)),
         horizon: Horizon::Episodes { episodes, max_steps },
         curve_bin: 1,
+        meta: MetaSpec::default(),
     }
 }
 

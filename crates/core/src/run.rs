@@ -13,7 +13,7 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::ParameterError;
 use crate::agent::{QLambda, QLambdaParams, Transition};
-use crate::control::{ExplorationControl, Fixed};
+use crate::control::{ExplorationControl, Fixed, StepFeedback};
 use crate::env::{Environment, Step};
 use crate::policy::{ParameterScale, Policy};
 
@@ -460,15 +460,17 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         let StepParameters { exploration, lambda, alpha } = *parameters;
         let policy = &mut self.policy;
         self.agent.learn(t, lambda, alpha, |s_e, change| policy.observe_value_change(s_e, change, exploration));
-        // A1:32-36 — local REC, with ρ from the updated values.
+        // A1:32-36 — local REC, with ρ from the updated values (and
+        // REC-segment, with the reward).
         if self.control.wants_step_feedback()
             || self.lambda_control.wants_step_feedback()
             || self.alpha_control.wants_step_feedback()
         {
-            let rho = self.agent.target(t.reward, t.next_state, t.terminal);
-            self.control.observe_step(t.state, rho);
-            self.lambda_control.observe_step(t.state, rho);
-            self.alpha_control.observe_step(t.state, rho);
+            let next_value = (!t.terminal).then(|| self.agent.max_value(t.next_state));
+            let feedback = StepFeedback { reward: t.reward, next_value, gamma: self.agent.params().gamma };
+            self.control.observe_step(t.state, &feedback);
+            self.lambda_control.observe_step(t.state, &feedback);
+            self.alpha_control.observe_step(t.state, &feedback);
         }
     }
 
@@ -497,12 +499,25 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         rng: &mut R,
         mut on_reward: impl FnMut(u64, f64),
     ) -> Result<(), LearnerError> {
+        self.run_continuing_observed(env, steps, rng, |t, reward, _| on_reward(t, reward))
+    }
+
+    /// [`run_continuing`](Self::run_continuing), with `on_step(t, r, self)`
+    /// after every step: what a recorder that reads the learner (its learned
+    /// means, say) needs. The draws and results are the same.
+    pub fn run_continuing_observed<E: Environment, R: Rng + ?Sized>(
+        &mut self,
+        env: &mut E,
+        steps: u64,
+        rng: &mut R,
+        mut on_step: impl FnMut(u64, f64, &Self),
+    ) -> Result<(), LearnerError> {
         self.check_env(env)?;
         let mut state = env.reset(rng);
         self.begin_episode(rng);
         for t in 0..steps {
             let step = self.step(env, state, rng);
-            on_reward(t, step.reward);
+            on_step(t, step.reward, self);
             state = step.state;
         }
         Ok(())

@@ -204,6 +204,24 @@ pub trait Lookup {
     }
 }
 
+/// The choice `setting` names in `lookup`, read with `from_name`, or
+/// `None` when unset.
+///
+/// # Errors
+/// [`SettingError::Conflict`] for a name `from_name` does not know.
+pub fn choice<K>(
+    lookup: &dyn Lookup,
+    setting: &'static Setting,
+    from_name: fn(&str) -> Option<K>,
+) -> Result<Option<K>, SettingError> {
+    let Some(name) = lookup.text(setting) else { return Ok(None) };
+    from_name(&name).map(Some).ok_or_else(|| SettingError::Conflict {
+        setting,
+        value: format!("{name:?}"),
+        allowed: setting.ty.describe(),
+    })
+}
+
 /// A [`Lookup`] over a list of `(path, value)` pairs: settings not listed
 /// are unset. For programs that build cells without an experiment file.
 ///

@@ -7,7 +7,7 @@ use rec_lambda::agent::{QLambda, QLambdaParams};
 use rec_lambda::control::{ExplorationControl, Fixed, RecGlobal, RecLocal, RecParams};
 use rec_lambda::env::{Environment, MOUNTAIN_CAR_BINS, Step, TwoGoalSettings};
 use rec_lambda::experiment::{
-    CellSpec, CellStats, ControlSpec, EnvironmentSpec, Horizon, MAX_REWARD_SCALE, NumericalError, PolicyKind,
+    CellSpec, CellStats, ControlSpec, EnvironmentSpec, Horizon, MAX_REWARD_SCALE, MetaSpec, NumericalError, PolicyKind,
     PolicySpec, check_learner, run_cell,
 };
 use rec_lambda::policy::{EpsilonGreedy, MaxBoltzmann, ParameterScale, Policy, Softmax, VdbeSoftmax};
@@ -35,7 +35,15 @@ fn cell(environment: EnvironmentSpec, agent: QLambdaParams, kind: PolicyKind, co
         _ => Horizon::Episodes { episodes: 8, max_steps: 150 },
     };
     let curve_bin = if let Horizon::Steps { .. } = horizon { 100 } else { 2 };
-    CellSpec { environment, agent, policy: PolicySpec::new(kind), control, horizon, curve_bin }
+    CellSpec {
+        environment,
+        agent,
+        policy: PolicySpec::new(kind),
+        control,
+        horizon,
+        curve_bin,
+        meta: MetaSpec::default(),
+    }
 }
 
 /// Fixed (at a middling value), REC-local and REC-global with the defaults.

@@ -5,12 +5,19 @@ use chain::Chain;
 
 use proptest::prelude::*;
 use rec_lambda::agent::{QLambda, QLambdaParams};
-use rec_lambda::control::{ExplorationControl, GaussianReinforce, RecBounds, RecGlobal, RecLocal, RecParams};
+use rec_lambda::control::{
+    ExplorationControl, GaussianReinforce, RecBounds, RecGlobal, RecLocal, RecParams, StepFeedback,
+};
 use rec_lambda::env::{Environment, Step};
 use rec_lambda::policy::{EpsilonGreedy, ParameterScale, Policy};
 use rec_lambda::run::{EpisodeEnd, Learner, run_rng};
 
 const TOL: f64 = 1e-12;
+
+/// Feedback whose ρ is `value` (a terminal step with reward `value`).
+fn feedback(value: f64) -> StepFeedback {
+    StepFeedback { reward: value, next_value: None, gamma: 1.0 }
+}
 
 fn close(actual: f64, expected: f64, what: &str) {
     assert!((actual - expected).abs() <= TOL, "{what}: expected {expected}, got {actual}");
@@ -142,17 +149,17 @@ fn rec_local_updates_the_drawn_state_with_its_theta() {
 
     // state 0, ρ = 2
     let theta0 = rec.parameter(0, &mut rng); // Linear: ε = θ
-    rec.observe_step(0, 2.0);
+    rec.observe_step(0, &feedback(2.0));
     let e = expected[0];
     expected[0] = spec_update(e.0, e.1, e.2, theta0, 2.0, alpha, LINEAR);
     // state 2, ρ = −3
     let theta2 = rec.parameter(2, &mut rng);
-    rec.observe_step(2, -3.0);
+    rec.observe_step(2, &feedback(-3.0));
     let e = expected[2];
     expected[2] = spec_update(e.0, e.1, e.2, theta2, -3.0, alpha, LINEAR);
     // state 0 again, from its updated Gaussian, ρ = 1.5
     let theta0b = rec.parameter(0, &mut rng);
-    rec.observe_step(0, 1.5);
+    rec.observe_step(0, &feedback(1.5));
     let e = expected[0];
     expected[0] = spec_update(e.0, e.1, e.2, theta0b, 1.5, alpha, LINEAR);
 
@@ -173,7 +180,7 @@ fn rec_local_log_scale_returns_exp_theta_and_learns_theta() {
     let tau = rec.parameter(1, &mut rng);
     assert!(tau >= (-5.0f64).exp() && tau <= 5.0f64.exp());
     let theta = tau.ln();
-    rec.observe_step(1, 4.0);
+    rec.observe_step(1, &feedback(4.0));
     let want = spec_update(0.0, 0.5, 0.0, theta, 4.0, alpha, LOG);
     let got = state_of(rec.learner(1));
     for (g, w, what) in [(got.0, want.0, "μ"), (got.1, want.1, "σ"), (got.2, want.2, "ρ̄")] {
@@ -237,7 +244,7 @@ fn rec_global_holds_theta_for_the_episode_and_learns_from_the_return() {
         close(tau, theta.exp(), "parameter = exp θ");
         for s in [0, 4, 9, 0, 2] {
             assert_eq!(rec.parameter(s, &mut rng), tau, "θ held within episode {episode}");
-            rec.observe_step(s, 100.0); // ignored by REC-global
+            rec.observe_step(s, &feedback(100.0)); // ignored by REC-global
         }
         close3(state_of(rec.learner()), expected, "no learning inside an episode");
         rec.end_episode(ret);
@@ -383,7 +390,7 @@ proptest! {
         for (s, rho) in rhos {
             let v = local.parameter(s, &mut rng);
             prop_assert!(v >= lo && v <= hi, "REC-local parameter {} outside [{}, {}]", v, lo, hi);
-            local.observe_step(s, rho);
+            local.observe_step(s, &feedback(rho));
             global.begin_episode(&mut rng);
             let v = global.parameter(s, &mut rng);
             prop_assert!(v >= lo && v <= hi, "REC-global parameter {} outside [{}, {}]", v, lo, hi);

@@ -4,7 +4,7 @@
 use rec_lambda::agent::QLambdaParams;
 use rec_lambda::control::RecParams;
 use rec_lambda::experiment::{
-    CellSpec, ControlKind, ControlSpec, EnvironmentKind, EnvironmentSpec, Horizon, PolicyKind, PolicySpec,
+    CellSpec, ControlKind, ControlSpec, EnvironmentKind, EnvironmentSpec, Horizon, MetaSpec, PolicyKind, PolicySpec,
     cell_settings,
 };
 use rec_lambda::policy::ParameterScale;
@@ -46,6 +46,7 @@ fn crawler_cell() -> CellSpec {
         control: ControlSpec::RecLocal(RecParams::defaults(ParameterScale::Linear, 0.1)),
         horizon: Horizon::Steps { steps: 5000 },
         curve_bin: 100,
+        meta: MetaSpec::default(),
     }
 }
 

@@ -4,6 +4,48 @@ use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
+/// How REC scales the advantage `ρ − ρ̄` before it moves μ and σ
+/// (docs/MODEL.md §6).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Advantage {
+    /// The paper's: `ρ − ρ̄` as it is (Eq. 9-10). Its steps grow with the
+    /// scale of the rewards.
+    #[default]
+    Raw,
+    /// Scale-free (ours): `A = clip((ρ − ρ̄)/(√v + 10⁻⁸), −clip, clip)` with
+    /// `v ← v + α·((ρ − ρ̄)² − v)` the running variance of `ρ − ρ̄`; then
+    /// `μ ← μ + α·A·(θ − μ)` and `ln σ ← ln σ + α·A·(z² − 1)`, `z = (θ − μ)/σ`.
+    Normalized {
+        /// The bound `c` of |A| (> 0).
+        clip: f64,
+    },
+}
+
+impl Advantage {
+    /// The names of the two forms in settings.
+    pub const NAMES: [&'static str; 2] = ["raw", "normalized"];
+
+    /// The form's name.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Advantage::Raw => Self::NAMES[0],
+            Advantage::Normalized { .. } => Self::NAMES[1],
+        }
+    }
+
+    /// The form named `name`, with bound `clip` if it is normalized.
+    pub fn from_name(name: &str, clip: f64) -> Option<Self> {
+        [Advantage::Raw, Advantage::Normalized { clip }].into_iter().find(|a| a.name() == name)
+    }
+
+    /// Whether this is [`Raw`](Self::Raw), the default (which the serialised
+    /// form of a cell leaves out, keeping existing cells' keys).
+    pub fn is_raw(&self) -> bool {
+        *self == Self::Raw
+    }
+}
+
 /// Bounds of the drawn θ (also of μ) and of σ.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RecBounds {
@@ -37,14 +79,23 @@ pub struct GaussianReinforce {
     mu: f64,
     sigma: f64,
     baseline: f64,
+    /// The running variance v of `ρ − ρ̄` ([`Advantage::Normalized`]).
+    variance: f64,
     bounds: RecBounds,
     step_size: f64,
+    advantage: Advantage,
 }
 
 impl GaussianReinforce {
-    /// A learner at `N(mu, sigma)` with baseline ρ̄ = 0 and step size α.
+    /// A learner at `N(mu, sigma)` with baseline ρ̄ = 0, step size α and the
+    /// paper's raw advantage.
     pub fn new(mu: f64, sigma: f64, bounds: RecBounds, step_size: f64) -> Self {
-        Self { mu, sigma, baseline: 0.0, bounds, step_size }
+        Self { mu, sigma, baseline: 0.0, variance: 0.0, bounds, step_size, advantage: Advantage::Raw }
+    }
+
+    /// The same learner with `advantage` scaling (v starts at 0).
+    pub fn with_advantage(self, advantage: Advantage) -> Self {
+        Self { advantage, ..self }
     }
 
     /// The mean μ.
@@ -62,9 +113,14 @@ impl GaussianReinforce {
         self.baseline
     }
 
-    /// Whether μ, σ and ρ̄ are all finite.
+    /// The running variance v of `ρ − ρ̄` (0 under the raw advantage).
+    pub fn variance(&self) -> f64 {
+        self.variance
+    }
+
+    /// Whether μ, σ, ρ̄ and v are all finite.
     pub fn is_finite(&self) -> bool {
-        self.mu.is_finite() && self.sigma.is_finite() && self.baseline.is_finite()
+        self.mu.is_finite() && self.sigma.is_finite() && self.baseline.is_finite() && self.variance.is_finite()
     }
 
     /// Eq. 8: θ ~ bound[N(μ, σ)], clipped into `[theta_min, theta_max]`.
@@ -79,24 +135,38 @@ impl GaussianReinforce {
     /// the σ² of α_R cancels against the gradient's denominators, which is
     /// how it is computed here (exactly, without the round trip). μ and σ
     /// update simultaneously from their old values; ρ̄ follows (Eq. 12).
+    /// Under [`Advantage::Normalized`] the advantage is first divided by its
+    /// running standard deviation and clipped, and σ moves on a log scale.
     pub fn update(&mut self, theta: f64, rho: f64) {
         let RecBounds { theta_min, theta_max, sigma_min, sigma_max } = self.bounds;
-        let (mu, sigma) = (self.mu, self.sigma);
+        let (mu, sigma, step_size) = (self.mu, self.sigma, self.step_size);
         // Overflows only for |ρ| near f64::MAX / 2 (ρ̄ is an average of past
         // ρ): validated rewards are at most 1e100, and a run that gets there
         // anyway ends in a NaN or ∞ that its finiteness check reports.
         let advantage = rho - self.baseline;
         let deviation = theta - mu;
-        // Eq. 9 / A1:34
-        self.mu = bound(mu + self.step_size * advantage * deviation, theta_min, theta_max);
-        // Eq. 10 / A1:35
-        self.sigma = bound(
-            sigma + self.step_size * advantage * (deviation * deviation - sigma * sigma) / sigma,
-            sigma_min,
-            sigma_max,
-        );
+        match self.advantage {
+            Advantage::Raw => {
+                // Eq. 9 / A1:34
+                self.mu = bound(mu + step_size * advantage * deviation, theta_min, theta_max);
+                // Eq. 10 / A1:35
+                self.sigma = bound(
+                    sigma + step_size * advantage * (deviation * deviation - sigma * sigma) / sigma,
+                    sigma_min,
+                    sigma_max,
+                );
+            }
+            Advantage::Normalized { clip } => {
+                // v first, so the first step divides by √(α·δ²), not by 0.
+                self.variance += step_size * (advantage * advantage - self.variance);
+                let a = bound(advantage / (self.variance.sqrt() + 1e-8), -clip, clip);
+                self.mu = bound(mu + step_size * a * deviation, theta_min, theta_max);
+                let z = deviation / sigma;
+                self.sigma = bound(sigma * (step_size * a * (z * z - 1.0)).exp(), sigma_min, sigma_max);
+            }
+        }
         // Eq. 12 / A1:36
-        self.baseline += self.step_size * advantage;
+        self.baseline += step_size * advantage;
     }
 }
 

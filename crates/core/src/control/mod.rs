@@ -5,22 +5,28 @@
 //!   fresh draw before every action, an update after every step.
 //! - [`RecGlobal`]: REC's global variant (Eq. 13): one Gaussian for the single
 //!   start state, one draw per episode, an update from the episode's return.
+//! - [`RecSegment`] (ours, docs/MODEL.md §6): one Gaussian, one draw per
+//!   segment of a fixed number of steps, an update from the segment's mean
+//!   reward: a global-style variant for continuing tasks.
 //!
-//! Both REC variants are built on [`GaussianReinforce`], Williams' REINFORCE
-//! learner for one bounded Gaussian, which knows nothing of policies: it can
-//! learn any scalar (λ or α, say) from any performance signal.
+//! All REC variants are built on [`GaussianReinforce`], Williams' REINFORCE
+//! learner for one bounded Gaussian, which knows nothing of policies: it
+//! learns any scalar from any performance signal.
 //!
 //! The same [`ExplorationControl`] trait sets the learner's other parameter
-//! slots, λ and α ([`Learner`](crate::run::Learner)); for now they are
-//! [`Fixed`] (REC for λ and α is future work).
+//! slots, λ and α ([`Learner`](crate::run::Learner)). [`SlotControl`] is any
+//! of the four chosen at run time, for those slots.
 
 mod gaussian;
 mod rec;
+mod slot;
 
-pub use gaussian::{GaussianReinforce, RecBounds};
-pub use rec::{RecGlobal, RecLocal};
+pub use gaussian::{Advantage, GaussianReinforce, RecBounds};
+pub use rec::{RecGlobal, RecLocal, RecSegment};
+pub use slot::SlotControl;
 
 use rand::Rng;
+use serde::{Deserialize, Serialize};
 
 use crate::error::{ParameterError, Range};
 use crate::policy::ParameterScale;
@@ -30,7 +36,8 @@ use crate::policy::ParameterScale;
 ///
 /// The learner calls, in this order: [`begin_episode`](Self::begin_episode)
 /// once per episode; per step [`parameter`](Self::parameter) before the
-/// action and [`observe_step`](Self::observe_step) after the Q update; and
+/// action and, if it [wants it](Self::wants_step_feedback),
+/// [`observe_step`](Self::observe_step) after the Q update; and
 /// [`end_episode`](Self::end_episode) when an episode ends. A continuing task
 /// has one endless episode.
 ///
@@ -69,14 +76,14 @@ pub trait ExplorationControl {
         None
     }
 
-    /// After the step from `state`: `rho = r + γ·max_b Q(s',b)`, computed from
-    /// the values after the Q update (A1:33).
-    fn observe_step(&mut self, _state: usize, _rho: f64) {}
+    /// After the step from `state`, what it earned ([`StepFeedback`]: the
+    /// reward, and the values after the Q update for ρ, A1:33).
+    fn observe_step(&mut self, _state: usize, _feedback: &StepFeedback) {}
 
     /// The episode ended with undiscounted return `episode_return` (Eq. 13).
     fn end_episode(&mut self, _episode_return: f64) {}
 
-    /// Whether [`observe_step`](Self::observe_step) uses its `rho`, so the
+    /// Whether [`observe_step`](Self::observe_step) uses its feedback, so the
     /// learner can skip computing it.
     fn wants_step_feedback(&self) -> bool {
         false
@@ -88,9 +95,81 @@ pub trait ExplorationControl {
         None
     }
 
+    /// The learned mean μ of the one Gaussian, in θ space, for controls that
+    /// learn a single one (REC-global, REC-segment).
+    fn global_mean(&self) -> Option<f64> {
+        None
+    }
+
     /// Whether every number the control has learned is finite.
     fn is_finite(&self) -> bool {
         true
+    }
+}
+
+/// What one step gives the controls that learn from steps
+/// ([`ExplorationControl::observe_step`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepFeedback {
+    /// The reward r.
+    pub reward: f64,
+    /// `max_b Q(s',b)` after the Q update; `None` if s′ is terminal.
+    pub next_value: Option<f64>,
+    /// The discount γ.
+    pub gamma: f64,
+}
+
+impl StepFeedback {
+    /// REC-local's performance measure ρ: `r + γ·max_b Q(s',b)` (A1:33) or
+    /// `r + max_b Q(s',b)` (Eq. 11), and `r` if s′ is terminal.
+    ///
+    /// ```
+    /// use rec_lambda::control::{Rho, StepFeedback};
+    /// let feedback = StepFeedback { reward: 1.0, next_value: Some(2.0), gamma: 0.5 };
+    /// assert_eq!(feedback.rho(Rho::Discounted), 2.0);   // 1 + 0.5·2
+    /// assert_eq!(feedback.rho(Rho::Undiscounted), 3.0); // 1 + 2
+    /// ```
+    #[inline]
+    pub fn rho(&self, rho: Rho) -> f64 {
+        match (self.next_value, rho) {
+            (None, _) => self.reward,
+            (Some(value), Rho::Discounted) => self.reward + self.gamma * value,
+            (Some(value), Rho::Undiscounted) => self.reward + value,
+        }
+    }
+}
+
+/// Which ρ REC-local reinforces with (docs/MODEL.md §3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Rho {
+    /// `ρ = r + γ·max_b Q(s',b)`, Algorithm 1 line 33 (the default).
+    #[default]
+    Discounted,
+    /// `ρ = r + max_b Q(s',b)`, the paper's Eq. 11.
+    Undiscounted,
+}
+
+impl Rho {
+    /// Both.
+    pub const ALL: [Rho; 2] = [Self::Discounted, Self::Undiscounted];
+
+    /// Their names in settings.
+    pub const NAMES: [&'static str; 2] = ["discounted", "undiscounted"];
+
+    /// The name.
+    pub fn name(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
+
+    /// The ρ named `name`, if any.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|r| r.name() == name)
+    }
+
+    /// Whether this is the default, [`Discounted`](Self::Discounted).
+    pub fn is_discounted(&self) -> bool {
+        *self == Self::Discounted
     }
 }
 
@@ -124,8 +203,12 @@ impl ExplorationControl for Fixed {
     }
 }
 
-/// Every REC setting of docs/MODEL.md §3, in θ space.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+/// Every REC setting of docs/MODEL.md §3 and §6, in θ space.
+///
+/// The two settings added after the paper's, `advantage` and `rho`, are
+/// left out of the serialised form at their defaults, so the cells that
+/// existed before them keep their keys and random streams.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RecParams {
     /// Bounds of θ (and of μ) and of σ.
     pub bounds: RecBounds,
@@ -135,6 +218,12 @@ pub struct RecParams {
     pub sigma_init: f64,
     /// The REC step size α (Eq. 9-12); α_R = α·σ².
     pub step_size: f64,
+    /// How the advantage `ρ − ρ̄` is scaled (default: the paper's, raw).
+    #[serde(default, skip_serializing_if = "Advantage::is_raw")]
+    pub advantage: Advantage,
+    /// Which ρ REC-local reinforces with (default: A1:33's, with γ).
+    #[serde(default, skip_serializing_if = "Rho::is_discounted")]
+    pub rho: Rho,
 }
 
 impl RecParams {
@@ -163,6 +252,8 @@ impl RecParams {
             mu_init,
             sigma_init: 0.5,
             step_size,
+            advantage: Advantage::Raw,
+            rho: Rho::Discounted,
         }
     }
 
@@ -202,11 +293,15 @@ impl RecParams {
         Range::Closed(b.theta_min, b.theta_max).check("mu_init", self.mu_init)?;
         Range::Closed(b.sigma_min, b.sigma_max).check("sigma_init", self.sigma_init)?;
         Range::OpenClosed(0.0, 1.0).check("step_size", self.step_size)?;
+        if let Advantage::Normalized { clip } = self.advantage {
+            Range::Positive.check("advantage_clip", clip)?;
+        }
         Ok(self)
     }
 
     /// The Gaussian learner these settings describe.
     pub fn learner(&self) -> GaussianReinforce {
         GaussianReinforce::new(self.mu_init, self.sigma_init, self.bounds, self.step_size)
+            .with_advantage(self.advantage)
     }
 }

@@ -1,24 +1,28 @@
-//! The two REC variants: local (per state, per step) and global (per episode).
+//! The REC variants: local (per state, per step), global (per episode) and
+//! segment (per fixed number of steps).
+
+use std::num::NonZeroU64;
 
 use rand::Rng;
 
-use super::{ExplorationControl, GaussianReinforce, RecBounds, RecParams};
+use super::{ExplorationControl, GaussianReinforce, RecBounds, RecParams, Rho, StepFeedback};
 use crate::policy::ParameterScale;
 
 /// Local REC (Eq. 8-12, A1:5-6 and A1:33-36): a Gaussian per state.
 ///
 /// Before each action in `s` it draws θ from `N(μ(s), σ(s))`; after the step
-/// it reinforces that θ with `ρ = r + γ·max_b Q(s',b)` against ρ̄(s).
+/// it reinforces that θ with `ρ = r + γ·max_b Q(s',b)` against ρ̄(s) (or
+/// without γ, [`Rho::Undiscounted`]).
 ///
 /// ```
-/// use rec_lambda::control::{ExplorationControl, RecLocal, RecParams};
+/// use rec_lambda::control::{ExplorationControl, RecLocal, RecParams, StepFeedback};
 /// use rec_lambda::policy::ParameterScale;
 /// let mut rng = rec_lambda::run::run_rng(1, 0, 0);
 /// let params = RecParams::defaults(ParameterScale::Linear, 0.1);
 /// let mut rec = RecLocal::new(25, ParameterScale::Linear, params);
 /// let epsilon = rec.parameter(0, &mut rng);
 /// assert!((0.0..=1.0).contains(&epsilon));
-/// rec.observe_step(0, 1.0);
+/// rec.observe_step(0, &StepFeedback { reward: 1.0, next_value: None, gamma: 0.95 });
 /// assert_ne!(rec.learner(0).mu(), 0.5); // μ(0) moved; other states did not
 /// assert_eq!(rec.learner(1).mu(), 0.5);
 /// ```
@@ -27,13 +31,20 @@ pub struct RecLocal {
     learners: Vec<GaussianReinforce>,
     scale: ParameterScale,
     bounds: RecBounds,
+    rho: Rho,
     theta: f64,
 }
 
 impl RecLocal {
     /// One learner per state, each starting from `params`.
     pub fn new(num_states: usize, scale: ParameterScale, params: RecParams) -> Self {
-        Self { learners: vec![params.learner(); num_states], scale, bounds: params.bounds, theta: params.mu_init }
+        Self {
+            learners: vec![params.learner(); num_states],
+            scale,
+            bounds: params.bounds,
+            rho: params.rho,
+            theta: params.mu_init,
+        }
     }
 
     /// The Gaussian of `state`.
@@ -53,8 +64,8 @@ impl ExplorationControl for RecLocal {
         self.scale.value(self.theta)
     }
 
-    fn observe_step(&mut self, state: usize, rho: f64) {
-        self.learners[state].update(self.theta, rho);
+    fn observe_step(&mut self, state: usize, feedback: &StepFeedback) {
+        self.learners[state].update(self.theta, feedback.rho(self.rho));
     }
 
     fn value_range(&self) -> (f64, f64) {
@@ -147,6 +158,116 @@ impl ExplorationControl for RecGlobal {
 
     fn scale(&self) -> Option<ParameterScale> {
         Some(self.scale)
+    }
+
+    fn global_mean(&self) -> Option<f64> {
+        Some(self.learner.mu())
+    }
+
+    fn is_finite(&self) -> bool {
+        self.learner.is_finite()
+    }
+}
+
+/// Segment REC (ours, docs/MODEL.md §6): one stateless Gaussian, like
+/// [`RecGlobal`], whose episode is a segment of `segment_steps` steps. θ is
+/// drawn before the first action of a segment, held for all of it, and
+/// reinforced with the segment's mean reward per step. Segments run on
+/// across episode boundaries; a run's last, unfinished segment is not
+/// reinforced. On a continuing task, where an episode never ends, this is
+/// the variant that learns one θ for the whole task.
+///
+/// ```
+/// use std::num::NonZeroU64;
+/// use rec_lambda::control::{ExplorationControl, RecParams, RecSegment, StepFeedback};
+/// use rec_lambda::policy::ParameterScale;
+/// let mut rng = rec_lambda::run::run_rng(1, 0, 0);
+/// let params = RecParams::defaults(ParameterScale::Linear, 0.1);
+/// let mut rec = RecSegment::new(ParameterScale::Linear, params, NonZeroU64::new(2).unwrap());
+/// let reward = |r| StepFeedback { reward: r, next_value: None, gamma: 1.0 };
+/// let epsilon = rec.parameter(0, &mut rng);
+/// rec.observe_step(0, &reward(1.0));
+/// assert_eq!(rec.parameter(3, &mut rng), epsilon); // the same segment
+/// rec.observe_step(3, &reward(3.0));               // ends it: ρ = (1 + 3)/2
+/// assert!((rec.learner().baseline() - 0.2).abs() < 1e-15); // 0 + 0.1·(2 − 0)
+/// ```
+#[derive(Debug, Clone)]
+pub struct RecSegment {
+    learner: GaussianReinforce,
+    scale: ParameterScale,
+    bounds: RecBounds,
+    segment_steps: NonZeroU64,
+    /// Steps of the current segment still to come; 0 before its first draw.
+    left: u64,
+    reward_sum: f64,
+    theta: f64,
+    value: f64,
+}
+
+impl RecSegment {
+    /// A learner starting from `params`, with segments of `segment_steps`.
+    pub fn new(scale: ParameterScale, params: RecParams, segment_steps: NonZeroU64) -> Self {
+        Self {
+            learner: params.learner(),
+            scale,
+            bounds: params.bounds,
+            segment_steps,
+            left: 0,
+            reward_sum: 0.0,
+            theta: params.mu_init,
+            value: scale.value(params.mu_init),
+        }
+    }
+
+    /// The Gaussian.
+    pub fn learner(&self) -> &GaussianReinforce {
+        &self.learner
+    }
+
+    /// The θ of the current segment.
+    pub fn theta(&self) -> f64 {
+        self.theta
+    }
+}
+
+impl ExplorationControl for RecSegment {
+    fn parameter<R: Rng + ?Sized>(&mut self, _state: usize, rng: &mut R) -> f64 {
+        if self.left == 0 {
+            self.theta = self.learner.draw(rng);
+            self.value = self.scale.value(self.theta);
+            self.left = self.segment_steps.get();
+            self.reward_sum = 0.0;
+        }
+        self.value
+    }
+
+    fn observe_step(&mut self, _state: usize, feedback: &StepFeedback) {
+        // Only after a draw (the learner always draws first).
+        if self.left == 0 {
+            return;
+        }
+        self.reward_sum += feedback.reward;
+        self.left -= 1;
+        if self.left == 0 {
+            let steps = self.segment_steps.get();
+            self.learner.update(self.theta, self.reward_sum / steps as f64);
+        }
+    }
+
+    fn wants_step_feedback(&self) -> bool {
+        true
+    }
+
+    fn value_range(&self) -> (f64, f64) {
+        value_range(self.scale, &self.bounds)
+    }
+
+    fn scale(&self) -> Option<ParameterScale> {
+        Some(self.scale)
+    }
+
+    fn global_mean(&self) -> Option<f64> {
+        Some(self.learner.mu())
     }
 
     fn is_finite(&self) -> bool {

@@ -5,11 +5,13 @@
 //! builder ([`ControlSpec::build`]) and its arm in
 //! [`with_learner`](super::with_learner).
 
+use std::num::NonZeroU64;
+
 use serde::{Deserialize, Serialize};
 
 use super::policies::PolicyKind;
-use crate::control::RecParams;
-use crate::settings::{Lookup, Setting, SettingError, SettingType};
+use crate::control::{Advantage, RecParams, Rho};
+use crate::settings::{Lookup, Setting, SettingError, SettingType, choice};
 
 /// `exploration.control`.
 pub const EXPLORATION_CONTROL: Setting = Setting {
@@ -38,7 +40,7 @@ const fn rec_setting(path: &'static str, default: &'static str, doc: &'static st
         sweepable: true,
         default,
         doc,
-        read_by: "it is read only with control = \"rec-local\" or \"rec-global\"",
+        read_by: "it is read only with control = \"rec-local\", \"rec-global\" or \"rec-segment\"",
     }
 }
 
@@ -52,6 +54,57 @@ pub const REC_SETTINGS: [Setting; 7] = [
     rec_setting("rec.sigma_min", "0.001 (paper)", "Lower bound of σ."),
     rec_setting("rec.sigma_max", "5 (paper)", "Upper bound of σ."),
 ];
+
+/// `rec.advantage`: how every REC slot scales `ρ − ρ̄`.
+pub const REC_ADVANTAGE: Setting = Setting {
+    path: "rec.advantage",
+    ty: SettingType::Choice(&Advantage::NAMES),
+    sweepable: true,
+    default: "raw (paper)",
+    doc: "How REC scales the advantage ρ − ρ̄, in every slot: raw (Eq. 9-10) or normalized by its running \
+          standard deviation and clipped (ours; docs/MODEL.md §6).",
+    read_by: "it is read only by REC controls (of the exploration parameter, λ or α)",
+};
+
+/// `rec.advantage_clip`: the bound c of the normalized advantage.
+pub const REC_ADVANTAGE_CLIP: Setting = Setting {
+    path: "rec.advantage_clip",
+    ty: SettingType::Number,
+    sweepable: true,
+    default: "3 (ours)",
+    doc: "normalized: the bound c > 0 of |A| (docs/MODEL.md §6).",
+    read_by: "it is read only with rec.advantage = \"normalized\"",
+};
+
+/// `rec.rho`: which ρ REC-local reinforces with.
+pub const REC_RHO: Setting = Setting {
+    path: "rec.rho",
+    ty: SettingType::Choice(&Rho::NAMES),
+    sweepable: true,
+    default: "discounted (Algorithm 1 line 33)",
+    doc: "rec-local's ρ: r + γ·max Q(s′) (discounted, Algorithm 1 line 33) or r + max Q(s′) (undiscounted, the \
+          paper's Eq. 11).",
+    read_by: "it is read only by rec-local controls (of the exploration parameter, λ or α)",
+};
+
+/// `rec.segment_steps`: the length of a rec-segment segment.
+pub const REC_SEGMENT_STEPS: Setting = Setting {
+    path: "rec.segment_steps",
+    ty: SettingType::Count,
+    sweepable: true,
+    default: "100 (ours)",
+    doc: "rec-segment: steps per segment; θ is drawn once per segment and reinforced with its mean reward.",
+    read_by: "it is read only by rec-segment controls (of the exploration parameter, λ or α)",
+};
+
+/// The REC settings every slot shares (ours, docs/MODEL.md §6), in the
+/// order of the reference.
+pub const REC_SHARED_SETTINGS: [&Setting; 4] = [&REC_ADVANTAGE, &REC_ADVANTAGE_CLIP, &REC_RHO, &REC_SEGMENT_STEPS];
+
+/// The default of `rec.advantage_clip`.
+pub const DEFAULT_ADVANTAGE_CLIP: f64 = 3.0;
+/// The default of `rec.segment_steps`.
+pub const DEFAULT_SEGMENT_STEPS: NonZeroU64 = NonZeroU64::new(100).expect("100 > 0");
 
 /// The θ-space REC settings that a policy's own section overrides
 /// (`[rec.softmax] theta_max = 2`): their paths are `rec.<policy>.<name>`.
@@ -124,8 +177,9 @@ const REC: [&Setting; 7] = [
 const FIXED: ControlDecl = ControlDecl { name: "fixed", settings: &[&EXPLORATION_VALUE], needs_episodes: false };
 const REC_LOCAL: ControlDecl = ControlDecl { name: "rec-local", settings: &REC, needs_episodes: false };
 const REC_GLOBAL: ControlDecl = ControlDecl { name: "rec-global", settings: &REC, needs_episodes: true };
+const REC_SEGMENT: ControlDecl = ControlDecl { name: "rec-segment", settings: &REC, needs_episodes: false };
 
-/// The exploration controls.
+/// The controls of a parameter slot (the exploration parameter, λ or α).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum ControlKind {
     /// A constant parameter.
@@ -134,14 +188,16 @@ pub enum ControlKind {
     RecLocal,
     /// REC's global variant: one Gaussian, updated every episode (Eq. 13).
     RecGlobal,
+    /// REC by segments (ours): one Gaussian, updated every `rec.segment_steps` steps.
+    RecSegment,
 }
 
 impl ControlKind {
-    /// All three.
-    pub const ALL: [ControlKind; 3] = [Self::Fixed, Self::RecLocal, Self::RecGlobal];
+    /// All four.
+    pub const ALL: [ControlKind; 4] = [Self::Fixed, Self::RecLocal, Self::RecGlobal, Self::RecSegment];
 
     /// Their names.
-    pub const NAMES: [&'static str; 3] = [FIXED.name, REC_LOCAL.name, REC_GLOBAL.name];
+    pub const NAMES: [&'static str; 4] = [FIXED.name, REC_LOCAL.name, REC_GLOBAL.name, REC_SEGMENT.name];
 
     /// The control's declaration.
     pub const fn decl(self) -> &'static ControlDecl {
@@ -149,6 +205,7 @@ impl ControlKind {
             ControlKind::Fixed => &FIXED,
             ControlKind::RecLocal => &REC_LOCAL,
             ControlKind::RecGlobal => &REC_GLOBAL,
+            ControlKind::RecSegment => &REC_SEGMENT,
         }
     }
 
@@ -158,7 +215,17 @@ impl ControlKind {
     }
 }
 
-/// Who sets the exploration parameter.
+/// REC-segment's settings: REC's and the segment length.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SegmentParams {
+    /// REC's settings.
+    #[serde(flatten)]
+    pub rec: RecParams,
+    /// Steps per segment.
+    pub segment_steps: NonZeroU64,
+}
+
+/// Who sets a parameter slot (the exploration parameter; λ or α).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "control", rename_all = "kebab-case")]
 pub enum ControlSpec {
@@ -171,6 +238,8 @@ pub enum ControlSpec {
     RecLocal(RecParams),
     /// REC's global variant.
     RecGlobal(RecParams),
+    /// REC by segments.
+    RecSegment(SegmentParams),
 }
 
 impl ControlSpec {
@@ -180,6 +249,16 @@ impl ControlSpec {
             ControlSpec::Fixed { .. } => ControlKind::Fixed,
             ControlSpec::RecLocal(_) => ControlKind::RecLocal,
             ControlSpec::RecGlobal(_) => ControlKind::RecGlobal,
+            ControlSpec::RecSegment(_) => ControlKind::RecSegment,
+        }
+    }
+
+    /// REC's settings, for a REC control.
+    pub fn rec(&self) -> Option<&RecParams> {
+        match self {
+            ControlSpec::Fixed { .. } => None,
+            ControlSpec::RecLocal(rec) | ControlSpec::RecGlobal(rec) => Some(rec),
+            ControlSpec::RecSegment(segment) => Some(&segment.rec),
         }
     }
 
@@ -212,10 +291,50 @@ impl ControlSpec {
             rec.sigma_init = lookup.number_or(sigma_init, defaults.sigma_init);
             rec
         };
+        Self::build_rec(kind, lookup, rec, || lookup.required_number(&EXPLORATION_VALUE))
+    }
+
+    /// The control `kind` with REC's settings `rec()` (read only for a REC
+    /// control), the fixed value `fixed()` (read only for a fixed one), and
+    /// the settings every REC slot shares ([`REC_SHARED_SETTINGS`]), each
+    /// read only by the controls that use it.
+    pub(super) fn build_rec(
+        kind: ControlKind,
+        lookup: &dyn Lookup,
+        rec: impl FnOnce() -> RecParams,
+        fixed: impl FnOnce() -> Result<f64, SettingError>,
+    ) -> Result<Self, SettingError> {
+        // Each read only by the controls that use it, so the reader reports
+        // it unused elsewhere.
+        let advantage = || -> Result<Advantage, SettingError> {
+            let Some(name) = lookup.text(&REC_ADVANTAGE) else { return Ok(Advantage::Raw) };
+            let clip = if name == Advantage::NAMES[1] {
+                lookup.number_or(&REC_ADVANTAGE_CLIP, DEFAULT_ADVANTAGE_CLIP)
+            } else {
+                DEFAULT_ADVANTAGE_CLIP
+            };
+            Advantage::from_name(&name, clip).ok_or_else(|| SettingError::Conflict {
+                setting: &REC_ADVANTAGE,
+                value: format!("{name:?}"),
+                allowed: REC_ADVANTAGE.ty.describe(),
+            })
+        };
+        let shared = |mut rec: RecParams| -> Result<RecParams, SettingError> {
+            rec.advantage = advantage()?;
+            if kind == ControlKind::RecLocal {
+                rec.rho = choice(lookup, &REC_RHO, Rho::from_name)?.unwrap_or_default();
+            }
+            Ok(rec)
+        };
         Ok(match kind {
-            ControlKind::Fixed => ControlSpec::Fixed { value: lookup.required_number(&EXPLORATION_VALUE)? },
-            ControlKind::RecLocal => ControlSpec::RecLocal(rec()),
-            ControlKind::RecGlobal => ControlSpec::RecGlobal(rec()),
+            ControlKind::Fixed => ControlSpec::Fixed { value: fixed()? },
+            ControlKind::RecLocal => ControlSpec::RecLocal(shared(rec())?),
+            ControlKind::RecGlobal => ControlSpec::RecGlobal(shared(rec())?),
+            ControlKind::RecSegment => {
+                let segment_steps =
+                    lookup.integer(&REC_SEGMENT_STEPS).and_then(NonZeroU64::new).unwrap_or(DEFAULT_SEGMENT_STEPS);
+                ControlSpec::RecSegment(SegmentParams { rec: shared(rec())?, segment_steps })
+            }
         })
     }
 }

@@ -10,15 +10,17 @@
 use std::fmt;
 
 use super::environments::{CustomEntry, CustomEnvironment, CustomSpec, EnvironmentDecl, EnvironmentKind};
+use super::meta::{MetaSlot, MetaSpec};
 use super::{CellSpec, CellStats, ControlSpec, EnvironmentSpec, Job, NumericalError, PolicyKind, PolicySpec};
 use crate::agent::{QLambda, QLambdaParams};
-use crate::control::{ExplorationControl, Fixed, RecGlobal, RecLocal};
+use crate::control::{ExplorationControl, Fixed, RecGlobal, RecLocal, RecSegment, SlotControl};
 use crate::policy::{EpsilonGreedy, MaxBoltzmann, Policy, Softmax, VdbeSoftmax};
 use crate::run::{Learner, LearnerError};
 use crate::settings::{Lookup, Setting, SettingError, Values};
 
 /// What a learner is made of: Q(λ)'s parameters, the policy, the control of
-/// its exploration parameter. (λ and α are the agent's fixed values.)
+/// its exploration parameter, and the λ and α slots (fixed at the agent's
+/// values unless `meta` learns them).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LearnerSpec {
     /// Q(λ)'s parameters.
@@ -27,25 +29,32 @@ pub struct LearnerSpec {
     pub policy: PolicySpec,
     /// The exploration control.
     pub control: ControlSpec,
+    /// The λ and α slots.
+    pub meta: MetaSpec,
 }
 
 impl CellSpec {
     /// The cell's learner.
     pub fn learner(&self) -> LearnerSpec {
-        LearnerSpec { agent: self.agent, policy: self.policy, control: self.control }
+        LearnerSpec { agent: self.agent, policy: self.policy, control: self.control, meta: self.meta }
     }
 }
 
 /// Something that does one thing with a concrete learner: the argument of
 /// [`with_learner`], which calls it with the learner's own types.
+///
+/// The λ and α slots `L` and `A` are both [`Fixed`] when neither is learned
+/// (the paper's configurations), else both [`SlotControl`].
 pub trait LearnerVisitor {
     /// What the visit returns.
     type Output;
     /// Called once with a fresh learner; clone it for more runs.
-    fn visit<P: Policy + Clone + Send + Sync, C: ExplorationControl + Clone + Send + Sync>(
-        self,
-        learner: Learner<P, C>,
-    ) -> Self::Output;
+    fn visit<P, C, L, A>(self, learner: Learner<P, C, L, A>) -> Self::Output
+    where
+        P: Policy + Clone + Send + Sync + 'static,
+        C: ExplorationControl + Clone + Send + Sync + 'static,
+        L: ExplorationControl + Clone + Send + Sync + 'static,
+        A: ExplorationControl + Clone + Send + Sync + 'static;
 }
 
 /// Builds the learner `spec` describes for a task of `num_states` ×
@@ -56,7 +65,7 @@ pub trait LearnerVisitor {
 /// use rec_lambda::agent::QLambdaParams;
 /// use rec_lambda::control::ExplorationControl;
 /// use rec_lambda::env::{CrawlingRobot, Environment};
-/// use rec_lambda::experiment::{ControlSpec, LearnerSpec, LearnerVisitor, PolicyKind, PolicySpec, with_learner};
+/// use rec_lambda::experiment::{ControlSpec, LearnerSpec, LearnerVisitor, MetaSpec, PolicyKind, PolicySpec, with_learner};
 /// use rec_lambda::policy::Policy;
 /// use rec_lambda::run::{Learner, run_rng};
 ///
@@ -64,10 +73,13 @@ pub trait LearnerVisitor {
 /// struct Crawl;
 /// impl LearnerVisitor for Crawl {
 ///     type Output = f64;
-///     fn visit<P: Policy + Clone + Send + Sync, C: ExplorationControl + Clone + Send + Sync>(
-///         self,
-///         mut learner: Learner<P, C>,
-///     ) -> f64 {
+///     fn visit<P, C, L, A>(self, mut learner: Learner<P, C, L, A>) -> f64
+///     where
+///         P: Policy + Clone + Send + Sync + 'static,
+///         C: ExplorationControl + Clone + Send + Sync + 'static,
+///         L: ExplorationControl + Clone + Send + Sync + 'static,
+///         A: ExplorationControl + Clone + Send + Sync + 'static,
+///     {
 ///         let (mut robot, mut rng, mut total) = (CrawlingRobot::new(1.0), run_rng(1, 0, 0), 0.0);
 ///         learner.run_continuing(&mut robot, 5000, &mut rng, |_, r| total += r);
 ///         total / 5000.0
@@ -77,6 +89,7 @@ pub trait LearnerVisitor {
 ///     agent: QLambdaParams::new(1.0, 0.95, 0.9)?,
 ///     policy: PolicySpec::new(PolicyKind::Egreedy),
 ///     control: ControlSpec::Fixed { value: 0.1 },
+///     meta: MetaSpec::default(), // λ and α fixed at the agent's values
 /// };
 /// let robot = CrawlingRobot::new(1.0);
 /// let mean = with_learner(&spec, robot.num_states(), robot.num_actions(), Crawl)?;
@@ -86,7 +99,8 @@ pub trait LearnerVisitor {
 ///
 /// # Errors
 /// A part that cannot be built for the task (an out-of-range setting, no
-/// states or actions): a [`LearnerError`] naming it.
+/// states or actions, a λ or α slot that can give values outside the
+/// parameter's range): a [`LearnerError`] naming it.
 pub fn with_learner<V: LearnerVisitor>(
     spec: &LearnerSpec,
     num_states: usize,
@@ -105,7 +119,7 @@ pub fn with_learner<V: LearnerVisitor>(
     }
 }
 
-fn with_control<P: Policy + Clone + Send + Sync, V: LearnerVisitor>(
+fn with_control<P: Policy + Clone + Send + Sync + 'static, V: LearnerVisitor>(
     spec: &LearnerSpec,
     states: usize,
     agent: QLambda,
@@ -114,15 +128,60 @@ fn with_control<P: Policy + Clone + Send + Sync, V: LearnerVisitor>(
 ) -> Result<V::Output, LearnerError> {
     let scale = spec.policy.kind.scale();
     const AGREE: &str = "agent, policy and control are built for one task, the control on the policy's scale";
-    Ok(match spec.control {
-        ControlSpec::Fixed { value } => visitor.visit(Learner::new(agent, policy, Fixed::new(value)).expect(AGREE)),
-        ControlSpec::RecLocal(rec) => {
-            visitor.visit(Learner::new(agent, policy, RecLocal::new(states, scale, rec)).expect(AGREE))
+    match spec.control {
+        ControlSpec::Fixed { value } => {
+            with_slots(spec, states, Learner::new(agent, policy, Fixed::new(value)).expect(AGREE), visitor)
         }
+        ControlSpec::RecLocal(rec) => with_slots(
+            spec,
+            states,
+            Learner::new(agent, policy, RecLocal::new(states, scale, rec)).expect(AGREE),
+            visitor,
+        ),
         ControlSpec::RecGlobal(rec) => {
-            visitor.visit(Learner::new(agent, policy, RecGlobal::new(scale, rec)).expect(AGREE))
+            with_slots(spec, states, Learner::new(agent, policy, RecGlobal::new(scale, rec)).expect(AGREE), visitor)
         }
-    })
+        ControlSpec::RecSegment(segment) => {
+            let control = RecSegment::new(scale, segment.rec, segment.segment_steps);
+            with_slots(spec, states, Learner::new(agent, policy, control).expect(AGREE), visitor)
+        }
+    }
+}
+
+/// Hands `learner` over as it is when λ and α are both fixed (its slots are
+/// then [`Fixed`], the paper's loop); else with both slots a [`SlotControl`].
+fn with_slots<P, C, V>(
+    spec: &LearnerSpec,
+    states: usize,
+    learner: Learner<P, C>,
+    visitor: V,
+) -> Result<V::Output, LearnerError>
+where
+    P: Policy + Clone + Send + Sync + 'static,
+    C: ExplorationControl + Clone + Send + Sync + 'static,
+    V: LearnerVisitor,
+{
+    if spec.meta.is_fixed() {
+        return Ok(visitor.visit(learner));
+    }
+    let QLambdaParams { lambda, alpha, .. } = spec.agent;
+    let learner = learner
+        .with_lambda_control(slot_control(spec.meta.lambda, lambda, states))?
+        .with_alpha_control(slot_control(spec.meta.alpha, alpha, states))?;
+    Ok(visitor.visit(learner))
+}
+
+/// The control of a λ or α slot: `fixed` when the slot is not learned.
+fn slot_control(slot: Option<MetaSlot>, fixed: f64, states: usize) -> SlotControl {
+    let Some(MetaSlot { control, scale }) = slot else { return SlotControl::Fixed(Fixed::new(fixed)) };
+    match control {
+        ControlSpec::Fixed { value } => SlotControl::Fixed(Fixed::new(value)),
+        ControlSpec::RecLocal(rec) => SlotControl::Local(RecLocal::new(states, scale, rec)),
+        ControlSpec::RecGlobal(rec) => SlotControl::Global(RecGlobal::new(scale, rec)),
+        ControlSpec::RecSegment(segment) => {
+            SlotControl::Segment(RecSegment::new(scale, segment.rec, segment.segment_steps))
+        }
+    }
 }
 
 /// Runs one chunk of a cell on a custom task: monomorphised per task when

@@ -8,19 +8,25 @@
 mod controls;
 mod dispatch;
 mod environments;
+mod meta;
 mod policies;
 mod record;
 mod spec;
 
-pub use controls::{ControlDecl, ControlKind, ControlSpec, EXPLORATION_CONTROL, EXPLORATION_VALUE, REC_SETTINGS};
+pub use controls::{
+    ControlDecl, ControlKind, ControlSpec, DEFAULT_ADVANTAGE_CLIP, DEFAULT_SEGMENT_STEPS, EXPLORATION_CONTROL,
+    EXPLORATION_VALUE, REC_ADVANTAGE, REC_ADVANTAGE_CLIP, REC_RHO, REC_SEGMENT_STEPS, REC_SETTINGS,
+    REC_SHARED_SETTINGS, SegmentParams,
+};
 pub use dispatch::{EnvironmentChoice, LearnerSpec, LearnerVisitor, Registry, RegistryError, with_learner};
 pub use environments::{
     BINS, CustomEntry, CustomEnvironment, CustomSpec, ENVIRONMENT_KIND, EnvironmentDecl, EnvironmentKind,
     EnvironmentSpec, EnvironmentVisitor, MAX_STATE_ACTION_PAIRS, REWARD_NOISE_SD, TWO_GOAL_SETTINGS,
 };
+pub use meta::{META_SECTION, MetaDecl, MetaParam, MetaSlot, MetaSpec};
 pub use policies::{BOLTZMANN_TEMPERATURE, EXPLORATION_POLICY, PolicyDecl, PolicyKind, PolicySpec};
 pub use record::{
-    CellStats, ContinuingRecorder, EpisodicMetric, EpisodicRecorder, MetricNames, StateMetric, bin_count,
+    CellStats, ContinuingRecorder, EpisodicMetric, EpisodicRecorder, MetricNames, SlotMean, StateMetric, bin_count,
 };
 pub use spec::{
     AGENT_ALPHA, AGENT_GAMMA, AGENT_LAMBDA, CURVE_BIN, CellSpec, HORIZON_SETTINGS, Horizon, MAX_CURVE_POINTS,
@@ -63,6 +69,7 @@ pub const CHUNK_RUNS: u64 = 8;
 ///     control: ControlSpec::RecLocal(RecParams::defaults(ParameterScale::Linear, 1.0)),
 ///     horizon: Horizon::Steps { steps: 5000 },
 ///     curve_bin: 100,
+///     meta: MetaSpec::default(),
 /// };
 /// let stats = run_cell(&cell, 1, 0..16, &|_| {})?;
 /// assert_eq!(stats.runs(), 16);
@@ -123,6 +130,7 @@ pub type RunObserver<'a> = &'a (dyn Fn(u64, &QLambda) + Sync);
 ///     control: ControlSpec::RecLocal(RecParams::defaults(ParameterScale::Linear, 1.0)),
 ///     horizon: Horizon::Steps { steps: 500 },
 ///     curve_bin: 100,
+///     meta: MetaSpec::default(),
 /// };
 /// let tables = Mutex::new(Vec::new());
 /// let observed = run_chunks_observed(&cell, 1, 10, 0..2, &|_| {}, &|run, agent| {
@@ -212,8 +220,9 @@ fn describe_runs(runs: &Range<u64>) -> String {
 }
 
 /// Checks that every number `learner` has learned is finite: the action
-/// values Q(s,a), the control's μ, σ and ρ̄, the policy's ε(s). `run` is the
-/// run index the error names. [`run_cell`] calls it after every run.
+/// values Q(s,a), every control's μ, σ and ρ̄ (exploration, λ, α), the
+/// policy's ε(s). `run` is the run index the error names. [`run_cell`] calls
+/// it after every run.
 ///
 /// ```
 /// use rec_lambda::agent::{QLambda, QLambdaParams};
@@ -226,8 +235,8 @@ fn describe_runs(runs: &Range<u64>) -> String {
 /// assert_eq!(check_learner(&learner, 3), Ok(()));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn check_learner<P: Policy, C: ExplorationControl>(
-    learner: &Learner<P, C>,
+pub fn check_learner<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationControl>(
+    learner: &Learner<P, C, L, A>,
     run: u64,
 ) -> Result<(), NumericalError> {
     let fail = |what| Err(NumericalError { runs: run..run + 1, what });
@@ -236,6 +245,12 @@ pub fn check_learner<P: Policy, C: ExplorationControl>(
     }
     if !learner.control.is_finite() {
         return fail("REC parameters (μ, σ or ρ̄)");
+    }
+    if !learner.lambda_control.is_finite() {
+        return fail("REC parameters of λ (μ, σ or ρ̄)");
+    }
+    if !learner.alpha_control.is_finite() {
+        return fail("REC parameters of α (μ, σ or ρ̄)");
     }
     if !learner.policy.is_finite() {
         return fail("VDBE exploration rates ε(s)");
@@ -251,12 +266,14 @@ fn stats_finite(stats: &CellStats) -> bool {
     stats.summary.iter().chain(curve).filter(|m| m.count() > 0).all(finite)
 }
 
-/// The metrics `cell` records.
+/// The metrics `cell` records ([extended](MetricNames::extended) if it
+/// uses a setting added beyond the paper's: [`CellSpec::is_extended`]).
 pub fn metric_names(cell: &CellSpec) -> MetricNames {
-    match cell.horizon {
+    let names = match cell.horizon {
         Horizon::Steps { .. } => MetricNames::continuing(),
         Horizon::Episodes { .. } => MetricNames::episodic(cell.environment.decl().goal_names),
-    }
+    };
+    if cell.is_extended() { names.extended() } else { names }
 }
 
 fn bins(cell: &CellSpec) -> usize {
@@ -298,13 +315,17 @@ impl Job<'_> {
             .expect("a validated cell builds a learner for its own task")
     }
 
-    fn simulate<E: Environment + Clone, P: Policy + Clone, C: ExplorationControl + Clone>(
-        &self,
-        env: E,
-        learner: Learner<P, C>,
-    ) -> Result<CellStats, NumericalError> {
+    fn simulate<E, P, C, L, A>(&self, env: E, learner: Learner<P, C, L, A>) -> Result<CellStats, NumericalError>
+    where
+        E: Environment + Clone,
+        P: Policy + Clone,
+        C: ExplorationControl + Clone,
+        L: ExplorationControl + Clone,
+        A: ExplorationControl + Clone,
+    {
         let cell = self.cell;
-        let mut stats = CellStats::new(self.names, bins(cell), env.num_states());
+        let names = self.names;
+        let mut stats = CellStats::new(names, bins(cell), env.num_states());
         for run in self.runs.clone() {
             let mut rng = run_rng(self.seed, self.key, run);
             let mut env = env.clone();
@@ -313,7 +334,11 @@ impl Job<'_> {
                 Horizon::Steps { steps } => {
                     let mut recorder = ContinuingRecorder::new(steps, cell.curve_bin);
                     learner
-                        .run_continuing(&mut env, steps, &mut rng, |t, r| recorder.reward(t, r, &mut stats))
+                        .run_continuing_observed(&mut env, steps, &mut rng, |t, r, learner| {
+                            if let Some(bin) = recorder.reward(t, r, &mut stats) {
+                                record_slot_means(learner, names, &mut stats.curve[bin]);
+                            }
+                        })
                         .expect("the learner is built for this task");
                     recorder.finish(&mut stats);
                 }
@@ -323,7 +348,9 @@ impl Job<'_> {
                         let episode = learner
                             .run_episode(&mut env, max_steps, &mut rng)
                             .expect("the learner is built for this task");
-                        recorder.episode(i, &episode, &mut stats);
+                        if let Some(bin) = recorder.episode(i, &episode, &mut stats) {
+                            record_slot_means(&learner, names, &mut stats.curve[bin]);
+                        }
                     }
                     recorder.finish(&mut stats);
                 }
@@ -358,22 +385,54 @@ struct Simulate<'a, E> {
 
 impl<E: Environment + Clone> LearnerVisitor for Simulate<'_, E> {
     type Output = Result<CellStats, NumericalError>;
-    fn visit<P: Policy + Clone + Send + Sync, C: ExplorationControl + Clone + Send + Sync>(
-        self,
-        learner: Learner<P, C>,
-    ) -> Self::Output {
+    fn visit<P, C, L, A>(self, learner: Learner<P, C, L, A>) -> Self::Output
+    where
+        P: Policy + Clone + Send + Sync + 'static,
+        C: ExplorationControl + Clone + Send + Sync + 'static,
+        L: ExplorationControl + Clone + Send + Sync + 'static,
+        A: ExplorationControl + Clone + Send + Sync + 'static,
+    {
         self.job.simulate(self.env, learner)
     }
 }
 
-/// Adds the end-of-run per-state values of `learner` (see [`StateMetric`]).
-fn record_states<P: Policy, C: ExplorationControl>(learner: &Learner<P, C>, stats: &mut CellStats) {
+/// Adds the end-of-run per-state values of `learner` (see [`StateMetric`]):
+/// those the cell's metrics have.
+fn record_states<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationControl>(
+    learner: &Learner<P, C, L, A>,
+    stats: &mut CellStats,
+) {
     for (state, metrics) in stats.states.iter_mut().enumerate() {
-        if let Some(mu) = learner.control.learned_mean(state) {
-            StateMetric::Mu.of(metrics).push(mu);
+        let values = [
+            (StateMetric::Mu, learner.control.learned_mean(state)),
+            (StateMetric::Epsilon, learner.policy.exploration_rate(state)),
+            (StateMetric::MuLambda, learner.lambda_control.learned_mean(state)),
+            (StateMetric::MuAlpha, learner.alpha_control.learned_mean(state)),
+        ];
+        for (metric, value) in values {
+            if let (Some(value), Some(stat)) = (value, metrics.get_mut(metric as usize)) {
+                stat.push(value);
+            }
         }
-        if let Some(epsilon) = learner.policy.exploration_rate(state) {
-            StateMetric::Epsilon.of(metrics).push(epsilon);
+    }
+}
+
+/// Adds the slots' global means μ at the end of a curve bin, for an
+/// extended cell ([`SlotMean`]); a slot without one (fixed, REC-local) adds
+/// nothing.
+fn record_slot_means<P, C: ExplorationControl, L: ExplorationControl, A: ExplorationControl>(
+    learner: &Learner<P, C, L, A>,
+    names: &MetricNames,
+    bin: &mut [RunningStats],
+) {
+    let means = [
+        (SlotMean::Exploration, learner.control.global_mean()),
+        (SlotMean::Lambda, learner.lambda_control.global_mean()),
+        (SlotMean::Alpha, learner.alpha_control.global_mean()),
+    ];
+    for (slot, mean) in means {
+        if let (Some(mean), Some(column)) = (mean, names.slot_mean_column(slot)) {
+            bin[column].push(mean);
         }
     }
 }

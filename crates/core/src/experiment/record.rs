@@ -5,24 +5,35 @@ use crate::run::{Episode, EpisodeEnd};
 use crate::stats::RunningStats;
 
 /// A per-state value recorded at the end of each run. A cell records those
-/// its control and policy have.
+/// its controls and policy have.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StateMetric {
-    /// REC-local's learned mean μ(s), in θ space.
+    /// The exploration control's learned mean μ(s) under REC-local, in θ space.
     Mu,
     /// VDBE-Softmax's exploration rate ε(s).
     Epsilon,
+    /// The λ slot's learned mean μ_λ(s) under REC-local, in θ space.
+    /// Recorded by [extended](MetricNames::extended) cells only.
+    MuLambda,
+    /// The α slot's learned mean μ_α(s) under REC-local, in θ space.
+    /// Recorded by extended cells only.
+    MuAlpha,
 }
 
 impl StateMetric {
     /// All, in column order.
-    pub const ALL: [StateMetric; 2] = [Self::Mu, Self::Epsilon];
+    pub const ALL: [StateMetric; 4] = [Self::Mu, Self::Epsilon, Self::MuLambda, Self::MuAlpha];
+
+    /// The metrics every cell has (the rest are an extended cell's).
+    pub const BASE: usize = 2;
 
     /// The column name.
     pub fn name(self) -> &'static str {
         match self {
             StateMetric::Mu => "mu",
             StateMetric::Epsilon => "epsilon",
+            StateMetric::MuLambda => "mu_lambda",
+            StateMetric::MuAlpha => "mu_alpha",
         }
     }
 
@@ -74,7 +85,41 @@ impl EpisodicMetric {
     }
 }
 
+/// A learned slot's mean μ at the end of each curve bin, in θ space, for a
+/// slot under REC-global or REC-segment (one Gaussian). Recorded by
+/// [extended](MetricNames::extended) cells only.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SlotMean {
+    /// The exploration parameter's μ: `mu_exploration`.
+    Exploration,
+    /// λ's μ: `mu_lambda`.
+    Lambda,
+    /// α's μ: `mu_alpha`.
+    Alpha,
+}
+
+impl SlotMean {
+    /// All, in column order.
+    pub const ALL: [SlotMean; 3] = [Self::Exploration, Self::Lambda, Self::Alpha];
+
+    /// The column name.
+    pub fn name(self) -> &'static str {
+        match self {
+            SlotMean::Exploration => "mu_exploration",
+            SlotMean::Lambda => "mu_lambda",
+            SlotMean::Alpha => "mu_alpha",
+        }
+    }
+}
+
 /// Names of the metrics of one cell, in column order.
+///
+/// A cell that uses any of the settings added beyond the paper's (a learned
+/// λ or α, REC-segment, the normalized advantage) is *extended*: it also
+/// records the learned slots' means, [`StateMetric::MuLambda`],
+/// [`StateMetric::MuAlpha`] and the [`SlotMean`] curves, after the others.
+/// Every other cell records exactly what it did before those settings
+/// existed, so its output files stay byte-identical.
 #[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct MetricNames {
     /// Summary metrics: one value per run. The first is `mean`.
@@ -88,19 +133,49 @@ pub struct MetricNames {
 impl MetricNames {
     /// A continuing task: `mean` is the average reward per step.
     pub fn continuing() -> Self {
-        Self { summary: vec!["mean".into()], curve: vec!["mean".into()], state: state_metrics() }
+        Self { summary: vec!["mean".into()], curve: vec!["mean".into()], state: state_metrics(StateMetric::BASE) }
     }
 
     /// An episodic task with the given goals: [`EpisodicMetric`]s.
     pub fn episodic(goal_names: &[&str]) -> Self {
         let summary: Vec<String> = EpisodicMetric::all(goal_names.len()).map(|m| m.name(goal_names)).collect();
         let curve = summary[..summary.len() - 1].to_vec();
-        Self { summary, curve, state: state_metrics() }
+        Self { summary, curve, state: state_metrics(StateMetric::BASE) }
+    }
+
+    /// These metrics and an extended cell's: the slots' means.
+    pub fn extended(mut self) -> Self {
+        self.curve.extend(SlotMean::ALL.map(|m| m.name().to_string()));
+        self.state = state_metrics(StateMetric::ALL.len());
+        self
+    }
+
+    /// Whether these are an extended cell's metrics.
+    pub fn is_extended(&self) -> bool {
+        self.state.len() > StateMetric::BASE
+    }
+
+    /// The column of curve metric `mean` among these.
+    pub fn slot_mean_column(&self, mean: SlotMean) -> Option<usize> {
+        self.curve.iter().position(|name| name == mean.name())
+    }
+
+    /// The metrics of an experiment whose cells measure `cells`: the longest,
+    /// if every other is the same or a shorter, non-extended form of it (the
+    /// columns a cell lacks are left empty); `None` if two cells measure
+    /// different things (a continuing and an episodic task).
+    pub fn common<'a>(cells: impl IntoIterator<Item = &'a MetricNames>) -> Option<MetricNames> {
+        let cells: Vec<&MetricNames> = cells.into_iter().collect();
+        let longest = *cells.iter().max_by_key(|n| n.curve.len() + n.state.len())?;
+        let fits = |n: &&MetricNames| {
+            n.summary == longest.summary && longest.curve.starts_with(&n.curve) && longest.state.starts_with(&n.state)
+        };
+        cells.iter().all(fits).then(|| longest.clone())
     }
 }
 
-fn state_metrics() -> Vec<String> {
-    StateMetric::ALL.map(|m| m.name().to_string()).to_vec()
+fn state_metrics(count: usize) -> Vec<String> {
+    StateMetric::ALL[..count].iter().map(|m| m.name().to_string()).collect()
 }
 
 /// Summary and curve statistics over a set of runs.
@@ -171,18 +246,22 @@ impl ContinuingRecorder {
         Self { steps, bin, total: 0.0, bin_total: 0.0, bin_left: bin.min(steps) }
     }
 
-    /// The reward of step `t`; closes a bin into `stats` when it is full.
-    pub fn reward(&mut self, t: u64, reward: f64, stats: &mut CellStats) {
+    /// The reward of step `t`; closes a bin into `stats` when it is full, and
+    /// returns that bin's index then.
+    pub fn reward(&mut self, t: u64, reward: f64, stats: &mut CellStats) -> Option<usize> {
         self.total += reward;
         self.bin_total += reward;
         self.bin_left -= 1;
         if self.bin_left == 0 {
             let start = t / self.bin * self.bin;
             let width = t + 1 - start;
-            stats.curve[(t / self.bin) as usize][0].push(self.bin_total / width as f64);
+            let bin = (t / self.bin) as usize;
+            stats.curve[bin][0].push(self.bin_total / width as f64);
             self.bin_total = 0.0;
             self.bin_left = self.bin.min(self.steps - (t + 1));
+            return Some(bin);
         }
+        None
     }
 
     /// Closes the run.
@@ -212,8 +291,9 @@ impl EpisodicRecorder {
         Self { episodes, bin, goals, run_sums: vec![0.0; length + 1], bin_sums: vec![0.0; length] }
     }
 
-    /// Episode `i` ended; closes a bin into `stats` when it is full.
-    pub fn episode(&mut self, i: u64, episode: &Episode, stats: &mut CellStats) {
+    /// Episode `i` ended; closes a bin into `stats` when it is full, and
+    /// returns that bin's index then.
+    pub fn episode(&mut self, i: u64, episode: &Episode, stats: &mut CellStats) -> Option<usize> {
         let outcome = match episode.end {
             EpisodeEnd::Goal(g) => EpisodicMetric::Goal(g),
             EpisodeEnd::StepLimit => EpisodicMetric::Timeout,
@@ -227,11 +307,14 @@ impl EpisodicRecorder {
         let end = i + 1;
         if end.is_multiple_of(self.bin) || end == self.episodes {
             let width = ((end - 1) % self.bin + 1) as f64;
-            for (stat, sum) in stats.curve[(i / self.bin) as usize].iter_mut().zip(&mut self.bin_sums) {
+            let bin = (i / self.bin) as usize;
+            for (stat, sum) in stats.curve[bin].iter_mut().zip(&mut self.bin_sums) {
                 stat.push(*sum / width);
                 *sum = 0.0;
             }
+            return Some(bin);
         }
+        None
     }
 
     /// Closes the run.

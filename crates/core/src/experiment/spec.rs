@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use super::controls::{ControlKind, ControlSpec, EXPLORATION_CONTROL};
 use super::environments::{ENVIRONMENT_KIND, EnvironmentSpec};
+use super::meta::{MetaParam, MetaSpec};
 use super::policies::{EXPLORATION_POLICY, PolicyKind, PolicySpec};
 use crate::agent::QLambdaParams;
 use crate::error::{ParameterError, Range};
@@ -99,6 +100,8 @@ pub fn cell_settings() -> Vec<&'static Setting> {
     all.extend([&AGENT_ALPHA, &AGENT_GAMMA, &AGENT_LAMBDA, &TRACE_THRESHOLD, &ZERO_OTHER_TRACES, &Q_INIT]);
     all.extend(super::controls::REC_SETTINGS.iter());
     all.extend(PolicyKind::ALL.iter().flat_map(|k| k.decl().rec_settings));
+    all.extend(super::controls::REC_SHARED_SETTINGS);
+    all.extend(MetaParam::all_settings());
     all
 }
 
@@ -166,20 +169,18 @@ pub struct CellSpec {
     pub horizon: Horizon,
     /// Learning-curve bin width: steps (continuing) or episodes (episodic).
     pub curve_bin: u64,
+    /// The λ and α slots (left out of the key when both are fixed).
+    #[serde(skip_serializing_if = "MetaSpec::is_fixed")]
+    pub meta: MetaSpec,
 }
 
-/// The choice `setting` names, read with `from_name`.
+/// The required choice `setting` names, read with `from_name`.
 fn choice<K>(
     lookup: &dyn Lookup,
     setting: &'static Setting,
     from_name: fn(&str) -> Option<K>,
 ) -> Result<K, SettingError> {
-    let name = lookup.text(setting).ok_or(SettingError::Missing(setting))?;
-    from_name(&name).ok_or_else(|| SettingError::Conflict {
-        setting,
-        value: format!("{name:?}"),
-        allowed: setting.ty.describe(),
-    })
+    crate::settings::choice(lookup, setting, from_name)?.ok_or(SettingError::Missing(setting))
 }
 
 impl CellSpec {
@@ -221,19 +222,25 @@ impl CellSpec {
             Horizon::Episodes { .. } => 1,
         };
         let curve_bin = count(&CURVE_BIN, Some(default_bin))?;
-        if control_kind.decl().needs_episodes && !decl.is_episodic() {
-            return Err(SettingError::Conflict {
-                setting: &EXPLORATION_CONTROL,
-                value: format!("{:?}", control_kind.decl().name),
-                allowed: format!(
-                    "\"fixed\" or \"rec-local\" for {}: {} learns from episode returns, \
-                     and a continuing task has one endless episode",
-                    decl.name,
-                    control_kind.decl().name
-                ),
-            });
+        let meta = MetaSpec::build(alpha, lookup)?;
+        let slots = std::iter::once((&EXPLORATION_CONTROL, control_kind)).chain(
+            MetaParam::ALL.into_iter().filter_map(|p| Some((&p.decl().settings[0], meta.slot(p)?.control.kind()))),
+        );
+        for (setting, kind) in slots {
+            if kind.decl().needs_episodes && !decl.is_episodic() {
+                return Err(SettingError::Conflict {
+                    setting,
+                    value: format!("{:?}", kind.decl().name),
+                    allowed: format!(
+                        "\"fixed\", \"rec-local\" or \"rec-segment\" for {}: {} learns from episode returns, \
+                         and a continuing task has one endless episode",
+                        decl.name,
+                        kind.decl().name
+                    ),
+                });
+            }
         }
-        Ok(CellSpec { environment, agent, policy, control, horizon, curve_bin }.validated()?)
+        Ok(CellSpec { environment, agent, policy, control, horizon, curve_bin, meta }.validated()?)
     }
 
     /// Checks every setting, naming the first that is out of range: those of
@@ -249,7 +256,9 @@ impl CellSpec {
             ControlSpec::Fixed { value } => {
                 kind.value_range().check("value", value).map_err(|e| kind.explain(e, "the"))?;
             }
-            ControlSpec::RecLocal(rec) | ControlSpec::RecGlobal(rec) => {
+            ControlSpec::RecLocal(rec)
+            | ControlSpec::RecGlobal(rec)
+            | ControlSpec::RecSegment(super::SegmentParams { rec, .. }) => {
                 let what = match kind.scale() {
                     ParameterScale::Linear => "θ is the",
                     ParameterScale::Log => "θ is the log of the",
@@ -285,7 +294,18 @@ impl CellSpec {
                 ),
             });
         }
-        Ok(Self { environment, agent, ..self })
+        let meta = self.meta.validated()?;
+        Ok(Self { environment, agent, meta, ..self })
+    }
+
+    /// Whether the cell uses a setting added beyond the paper's — a learned
+    /// λ or α, REC-segment, the normalized advantage or ρ without γ — and so
+    /// records the [extended](super::MetricNames::extended) metrics.
+    pub fn is_extended(&self) -> bool {
+        let rec_extended = |rec: &crate::control::RecParams| !rec.advantage.is_raw() || !rec.rho.is_discounted();
+        !self.meta.is_fixed()
+            || self.control.kind() == ControlKind::RecSegment
+            || self.control.rec().is_some_and(rec_extended)
     }
 
     /// Agent steps in one run (an upper bound for episodic tasks).

@@ -19,7 +19,8 @@ pub use vdbe::VdbeSoftmax;
 use rand::Rng;
 
 /// How a policy's parameter relates to the θ that REC draws.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum ParameterScale {
     /// The parameter is θ (ε of ε-Greedy and MBE).
     Linear,
@@ -30,14 +31,27 @@ pub enum ParameterScale {
 /// `linear` or `log`.
 impl std::fmt::Display for ParameterScale {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            ParameterScale::Linear => "linear",
-            ParameterScale::Log => "log",
-        })
+        f.write_str(self.name())
     }
 }
 
 impl ParameterScale {
+    /// Both scales.
+    pub const ALL: [ParameterScale; 2] = [Self::Linear, Self::Log];
+
+    /// Their names in settings: `linear`, `log`.
+    pub const NAMES: [&'static str; 2] = ["linear", "log"];
+
+    /// The scale's name.
+    pub fn name(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
+
+    /// The scale named `name`, if any.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|s| s.name() == name)
+    }
+
     /// θ ↦ parameter value.
     ///
     /// ```

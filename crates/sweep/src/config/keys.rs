@@ -2,7 +2,7 @@
 //! declarations of the concepts (the core's [`experiment`](rec_lambda::experiment)
 //! module) plus the experiment's own (`name`, `run.runs`, `run.seed`).
 
-use rec_lambda::experiment::{ENVIRONMENT_KIND, HORIZON_SETTINGS, Registry, cell_settings};
+use rec_lambda::experiment::{ENVIRONMENT_KIND, HORIZON_SETTINGS, META_SECTION, Registry, cell_settings};
 use rec_lambda::settings::{Setting, SettingType, SettingValue};
 use toml::Value;
 
@@ -158,9 +158,18 @@ pub(super) fn allowed_in(keys: &[&'static Setting], section: &str) -> String {
     format!("allowed {place}: {}", names.join(", "))
 }
 
-/// The output-column name of a setting: its last path component, `env` for the task.
-pub(super) fn column_name(path: &str) -> &str {
-    if path == ENVIRONMENT_KIND.path { "env" } else { path.rsplit('.').next().unwrap_or(path) }
+/// The output-column name of a setting: its last path component, `env` for
+/// the task, `<parameter>_<key>` for a learnable parameter's slot.
+pub(super) fn column_name(path: &str) -> String {
+    if path == ENVIRONMENT_KIND.path {
+        "env".into()
+    } else if let Some(slot) = path.strip_prefix(META_SECTION) {
+        // `meta.lambda.control` ↦ `lambda_control`: the slot's settings share
+        // their last component with `exploration.control` and `rec.*`.
+        slot.replace('.', "_")
+    } else {
+        path.rsplit('.').next().unwrap_or(path).into()
+    }
 }
 
 /// The dotted path of a library parameter name (`lambda` ↦ `agent.lambda`).

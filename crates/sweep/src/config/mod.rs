@@ -285,7 +285,7 @@ impl Experiment {
             return Err(ConfigError::Unused { key: unused.path.to_string(), why: keys::unused_reason(unused) });
         }
         let metrics = Self::common_metrics(&cells)?;
-        let columns = columns.iter().map(|c| keys::column_name(c.path).to_string()).collect();
+        let columns = columns.iter().map(|c| keys::column_name(c.path)).collect();
         Ok(Self { name, seed, runs, columns, cells, metrics, settings })
     }
 
@@ -372,20 +372,24 @@ impl Experiment {
         Ok(cells)
     }
 
-    /// Step 5: what every cell measures, the same for all.
+    /// Step 5: what the cells measure: the same for all, except that cells
+    /// which learn λ or α add the slots' columns (the others leave them empty).
     fn common_metrics(cells: &[Cell]) -> Result<MetricNames, ConfigError> {
-        let metrics = metric_names(&cells[0].spec);
-        if let Some(other) = cells.iter().find(|c| metric_names(&c.spec) != metrics) {
-            return Err(ConfigError::invalid(
+        let names: Vec<MetricNames> = cells.iter().map(|c| metric_names(&c.spec)).collect();
+        MetricNames::common(&names).ok_or_else(|| {
+            // The first cell that does not fit with the first one; if each
+            // fits with it, they fit together, so one exists.
+            let other = cells.iter().zip(&names).find(|(_, n)| MetricNames::common([&names[0], *n]).is_none());
+            let other = other.map_or(&cells[0], |(c, _)| c);
+            ConfigError::invalid(
                 ENVIRONMENT_KIND.path,
                 other.spec.environment.kind(),
                 &format!(
                     "tasks that measure the same as {} (one experiment cannot mix continuing and episodic tasks)",
                     cells[0].spec.environment.kind()
                 ),
-            ));
-        }
-        Ok(metrics)
+            )
+        })
     }
 
     /// Total agent steps of the experiment (an upper bound for episodic tasks),

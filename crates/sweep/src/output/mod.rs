@@ -106,7 +106,7 @@ fn curves_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats])
             let end = ((bin as u64 + 1) * cell.spec.curve_bin).min(length);
             let mut row = cell.labels.clone();
             row.extend([bin.to_string(), end.to_string()]);
-            row.extend(metrics.iter().flat_map(mean_sem));
+            row.extend(padded(metrics, names.curve.len()));
             write_row(&mut csv, row);
         }
     }
@@ -130,9 +130,7 @@ fn states_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats])
             }
             let mut row = cell.labels.clone();
             row.push(state.to_string());
-            for m in metrics {
-                row.extend(if m.count() == 0 { [String::new(), String::new()] } else { mean_sem(m) });
-            }
+            row.extend(padded(metrics, names.state.len()));
             write_row(&mut csv, row);
         }
     }
@@ -177,6 +175,17 @@ fn manifest_json(experiment: &Experiment, names: &MetricNames, stats: &[CellStat
     let mut json = serde_json::to_vec_pretty(&manifest).expect("the manifest always serialises");
     json.push(b'\n');
     json
+}
+
+/// Mean and standard error of each of a cell's `metrics`, then empty fields
+/// up to `width` metrics: a metric without values, or one the cell does not
+/// measure (a fixed-λ cell beside a REC-λ cell has no `mu_lambda`), is left
+/// empty.
+fn padded(metrics: &[RunningStats], width: usize) -> Vec<String> {
+    let mut fields: Vec<String> =
+        metrics.iter().flat_map(|m| if m.count() == 0 { [String::new(), String::new()] } else { mean_sem(m) }).collect();
+    fields.resize(2 * width, String::new());
+    fields
 }
 
 fn mean_sem(stats: &RunningStats) -> [String; 2] {
