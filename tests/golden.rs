@@ -31,6 +31,18 @@ fn two_goal_mountain_car_small_run_is_unchanged() {
 }
 
 #[test]
+fn settings_added_later_at_their_defaults_change_nothing() {
+    // λ and α slots fixed, the paper's raw advantage and A1:33's ρ, set
+    // explicitly: the same bytes as the files that do not name them.
+    let fixed =
+        ["--set", "meta.lambda.control=fixed", "--set", "meta.alpha.control=fixed", "--set", "rec.advantage=raw"];
+    let crawler = [&["--runs", "3", "--set", "run.steps=300", "--set", "rec.rho=discounted"][..], &fixed].concat();
+    run_case("crawler", "experiments/crawler.toml", &crawler);
+    let car = [&["--runs", "2", "--set", "run.episodes=4"][..], &fixed].concat();
+    run_case("mountain-car-two-goals", "experiments/mountain-car-two-goals.toml", &car);
+}
+
+#[test]
 fn mountain_car_small_run_is_unchanged() {
     run_case("mountain-car", "experiments/mountain-car.toml", &["--runs", "3", "--set", "run.episodes=30"]);
 }

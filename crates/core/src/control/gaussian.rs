@@ -13,9 +13,12 @@ pub enum Advantage {
     /// scale of the rewards.
     #[default]
     Raw,
-    /// Scale-free (ours): `A = clip((ρ − ρ̄)/(√v + 10⁻⁸), −clip, clip)` with
-    /// `v ← v + α·((ρ − ρ̄)² − v)` the running variance of `ρ − ρ̄`; then
+    /// Scale-free (ours): first `v ← v + α·((ρ − ρ̄)² − v)`, the running
+    /// variance of `ρ − ρ̄`; then `A = clip((ρ − ρ̄)/√v, −clip, clip)` (0 when
+    /// v = 0, which happens only while every ρ − ρ̄ has been 0),
     /// `μ ← μ + α·A·(θ − μ)` and `ln σ ← ln σ + α·A·(z² − 1)`, `z = (θ − μ)/σ`.
+    /// Multiplying every ρ by a constant c > 0 multiplies ρ − ρ̄ by c and √v
+    /// by c, so A, μ and σ do not change (up to rounding).
     Normalized {
         /// The bound `c` of |A| (> 0).
         clip: f64,
@@ -157,9 +160,11 @@ impl GaussianReinforce {
                 );
             }
             Advantage::Normalized { clip } => {
-                // v first, so the first step divides by √(α·δ²), not by 0.
+                // v first: then v ≥ α·δ², so δ ≠ 0 never divides by 0 (and
+                // |δ|/√v ≤ 1/√α). No additive guard such as √v + 10⁻⁸: it
+                // would make A depend on the scale of ρ.
                 self.variance += step_size * (advantage * advantage - self.variance);
-                let a = bound(advantage / (self.variance.sqrt() + 1e-8), -clip, clip);
+                let a = if self.variance > 0.0 { bound(advantage / self.variance.sqrt(), -clip, clip) } else { 0.0 };
                 self.mu = bound(mu + step_size * a * deviation, theta_min, theta_max);
                 let z = deviation / sigma;
                 self.sigma = bound(sigma * (step_size * a * (z * z - 1.0)).exp(), sigma_min, sigma_max);
