@@ -1,4 +1,4 @@
-//! Learned λ and α (docs/MODEL.md §6) against hand-computed numbers: the
+//! Learned λ and α (docs/MODEL.md §7) against hand-computed numbers: the
 //! state-dependent λ(s′), the per-pair α, REC-segment's boundaries and the
 //! normalised advantage; then their invariants as properties.
 //!

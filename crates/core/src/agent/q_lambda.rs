@@ -213,11 +213,11 @@ impl QLambda {
     /// - `lambda` is λ(s_t): the traces left by the earlier steps decay by
     ///   γ·λ(s_t) before this step credits them. Algorithm 1 decays them at
     ///   the end of the previous step (A1:24) with the same λ; deferring the
-    ///   decay to here gives the state-dependent λ(s′) of docs/MODEL.md §6,
+    ///   decay to here gives the state-dependent λ(s′) of docs/MODEL.md §7,
     ///   and with a fixed λ the same numbers.
     /// - `alpha` is the step size of the visited pair: its trace entry keeps
     ///   it, and every later credit to that pair uses it (per-pair α,
-    ///   docs/MODEL.md §6).
+    ///   docs/MODEL.md §7).
     ///
     /// `on_update(s_e, α_e·Δ·e(s_e,a_e))` is called for every value it
     /// changes, with the change; VDBE-Softmax adapts its ε(s_e) from it

@@ -10,7 +10,7 @@ pub struct TraceEntry {
     /// Its eligibility `e(s_e, a_e)`.
     pub trace: f64,
     /// The step size α drawn at the pair's last visit: the pair's updates
-    /// use it while it stays traced (docs/MODEL.md §6, per-pair α). With a
+    /// use it while it stays traced (docs/MODEL.md §7, per-pair α). With a
     /// fixed α it is that α.
     pub alpha: f64,
 }
@@ -25,7 +25,7 @@ pub struct TraceEntry {
 /// them at the end of that step (A1:24); here the decay is applied at the
 /// start of the next greedy step, inside its one pass
 /// ([`decay_replace_credit`](Self::decay_replace_credit)), with the λ of the
-/// state that step starts in: the state-dependent λ(s′) of docs/MODEL.md §6.
+/// state that step starts in: the state-dependent λ(s′) of docs/MODEL.md §7.
 /// With a fixed λ the two orders compute the same numbers in the same order.
 ///
 /// ```

@@ -5,7 +5,7 @@ use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
 /// How REC scales the advantage `ρ − ρ̄` before it moves μ and σ
-/// (docs/MODEL.md §6).
+/// (docs/MODEL.md §7).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Advantage {

@@ -5,7 +5,7 @@
 //!   fresh draw before every action, an update after every step.
 //! - [`RecGlobal`]: REC's global variant (Eq. 13): one Gaussian for the single
 //!   start state, one draw per episode, an update from the episode's return.
-//! - [`RecSegment`] (ours, docs/MODEL.md §6): one Gaussian, one draw per
+//! - [`RecSegment`] (ours, docs/MODEL.md §7): one Gaussian, one draw per
 //!   segment of a fixed number of steps, an update from the segment's mean
 //!   reward: a global-style variant for continuing tasks.
 //!

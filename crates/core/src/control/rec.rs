@@ -169,7 +169,7 @@ impl ExplorationControl for RecGlobal {
     }
 }
 
-/// Segment REC (ours, docs/MODEL.md §6): one stateless Gaussian, like
+/// Segment REC (ours, docs/MODEL.md §7): one stateless Gaussian, like
 /// [`RecGlobal`], whose episode is a segment of `segment_steps` steps. θ is
 /// drawn before the first action of a segment, held for all of it, and
 /// reinforced with the segment's mean reward per step. Segments run on

@@ -62,7 +62,7 @@ pub const REC_ADVANTAGE: Setting = Setting {
     sweepable: true,
     default: "raw (paper)",
     doc: "How REC scales the advantage ρ − ρ̄, in every slot: raw (Eq. 9-10) or normalized by its running \
-          standard deviation and clipped (ours; docs/MODEL.md §6).",
+          standard deviation and clipped (ours; docs/MODEL.md §7).",
     read_by: "it is read only by REC controls (of the exploration parameter, λ or α)",
 };
 
@@ -72,7 +72,7 @@ pub const REC_ADVANTAGE_CLIP: Setting = Setting {
     ty: SettingType::Number,
     sweepable: true,
     default: "3 (ours)",
-    doc: "normalized: the bound c > 0 of |A| (docs/MODEL.md §6).",
+    doc: "normalized: the bound c > 0 of |A| (docs/MODEL.md §7).",
     read_by: "it is read only with rec.advantage = \"normalized\"",
 };
 
@@ -97,7 +97,7 @@ pub const REC_SEGMENT_STEPS: Setting = Setting {
     read_by: "it is read only by rec-segment controls (of the exploration parameter, λ or α)",
 };
 
-/// The REC settings every slot shares (ours, docs/MODEL.md §6), in the
+/// The REC settings every slot shares (ours, docs/MODEL.md §7), in the
 /// order of the reference.
 pub const REC_SHARED_SETTINGS: [&Setting; 4] = [&REC_ADVANTAGE, &REC_ADVANTAGE_CLIP, &REC_RHO, &REC_SEGMENT_STEPS];
 

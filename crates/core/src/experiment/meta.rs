@@ -1,4 +1,4 @@
-//! The learnable parameters λ and α (docs/MODEL.md §6): each a slot of the
+//! The learnable parameters λ and α (docs/MODEL.md §7): each a slot of the
 //! learner with its own control, declared once here — name, settings,
 //! defaults, validation and builder.
 //!
@@ -36,7 +36,7 @@ macro_rules! meta_settings {
                 doc: concat!(
                     "Who sets ",
                     $sym,
-                    " (ours, docs/MODEL.md §6): fixed, or learned by REC per state, per episode or per segment."
+                    " (ours, docs/MODEL.md §7): fixed, or learned by REC per state, per episode or per segment."
                 ),
                 read_by: "",
             },
@@ -143,7 +143,7 @@ impl MetaParam {
         Self::ALL.into_iter().flat_map(|p| p.decl().settings.iter())
     }
 
-    /// The default θ bounds, μ₀ and σ₀ on `scale` (ours, docs/MODEL.md §6).
+    /// The default θ bounds, μ₀ and σ₀ on `scale` (ours, docs/MODEL.md §7).
     pub fn defaults(self, scale: ParameterScale) -> (RecBounds, f64, f64) {
         let ln = f64::ln;
         let (theta_min, theta_max, mu_init, sigma_init) = match (self, scale) {
