@@ -1,6 +1,7 @@
 //! The subcommands of the `rec-lambda` binary, one module each.
 
 pub mod merge;
+pub mod meta;
 pub mod model;
 pub mod reproduce;
 pub mod run;

@@ -28,6 +28,8 @@ enum Which {
     Fig3,
     /// Both.
     All,
+    /// Beyond the paper: REC learns λ and α too, against fixed grids (docs/MODEL.md §7).
+    Meta,
 }
 
 #[derive(Args)]
@@ -38,7 +40,7 @@ pub struct ReproduceArgs {
     /// A small profile (few runs, a coarse λ grid) through the same code path: seconds, not minutes.
     #[arg(long)]
     quick: bool,
-    /// Base directory: results go to <OUT>/fig2 and <OUT>/fig3.
+    /// Base directory: results go to <OUT>/fig2 and <OUT>/fig3 (meta: <OUT>/meta).
     #[arg(long, default_value = "results")]
     out: PathBuf,
     /// Worker threads [default: all cores].
@@ -56,6 +58,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         Which::Fig2 => &[Paper::Figure2],
         Which::Fig3 => &[Paper::Figure3],
         Which::All => &[Paper::Figure2, Paper::Figure3],
+        Which::Meta => return super::meta::reproduce(&args.out, args.quick, args.seed, threads),
     };
     for &figure in figures {
         let start = Instant::now();

@@ -26,6 +26,7 @@
 
 pub mod claims;
 pub mod labels;
+pub mod meta;
 pub mod paper;
 pub mod plot;
 pub mod results;

@@ -182,8 +182,10 @@ fn manifest_json(experiment: &Experiment, names: &MetricNames, stats: &[CellStat
 /// measure (a fixed-λ cell beside a REC-λ cell has no `mu_lambda`), is left
 /// empty.
 fn padded(metrics: &[RunningStats], width: usize) -> Vec<String> {
-    let mut fields: Vec<String> =
-        metrics.iter().flat_map(|m| if m.count() == 0 { [String::new(), String::new()] } else { mean_sem(m) }).collect();
+    let mut fields: Vec<String> = metrics
+        .iter()
+        .flat_map(|m| if m.count() == 0 { [String::new(), String::new()] } else { mean_sem(m) })
+        .collect();
     fields.resize(2 * width, String::new());
     fields
 }
