@@ -67,6 +67,7 @@ pub mod control;
 pub mod env;
 mod error;
 pub mod experiment;
+pub mod math;
 pub mod policy;
 pub mod run;
 pub mod settings;
