@@ -34,8 +34,11 @@
 //! ([`run::run_rng`]) seeded from the experiment seed, the cell's key (a hash
 //! of its settings) and the run index, nothing else. Runs are aggregated in a
 //! fixed order, so results are bit-identical for any number of threads, any
-//! split into shards, and after any resume. (`exp` and `cos` come from the
-//! platform's libm, so another operating system may differ in the last bit.)
+//! split into shards, and after any resume. `exp` and `cos` are our own
+//! ([`math`]), not the platform's libm, so the bits are also the same on every
+//! CPU and operating system, with one rare exception: `rand_distr`'s normal
+//! sampler (the noisy robot's rewards, REC's draws) takes the platform's `ln`
+//! in its tail beyond 3.65 σ, a few draws in 10^5.
 //!
 //! ## Example
 //!

@@ -167,7 +167,7 @@ impl GaussianReinforce {
                 let a = if self.variance > 0.0 { bound(advantage / self.variance.sqrt(), -clip, clip) } else { 0.0 };
                 self.mu = bound(mu + step_size * a * deviation, theta_min, theta_max);
                 let z = deviation / sigma;
-                self.sigma = bound(sigma * (step_size * a * (z * z - 1.0)).exp(), sigma_min, sigma_max);
+                self.sigma = bound(sigma * crate::math::exp(step_size * a * (z * z - 1.0)), sigma_min, sigma_max);
             }
         }
         // Eq. 12 / A1:36

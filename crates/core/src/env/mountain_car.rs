@@ -48,7 +48,7 @@ impl Physics {
     /// The grouping matters for bit-equality: Gymnasium adds the bracketed sum
     /// to the old velocity in one `+=`, so the two terms are summed first.
     fn step(&self, position: f64, velocity: f64, push: f64) -> (f64, f64) {
-        let mut velocity = velocity + (push * self.force + (3.0 * position).cos() * -self.gravity);
+        let mut velocity = velocity + (push * self.force + crate::math::cos(3.0 * position) * -self.gravity);
         velocity = velocity.clamp(-self.max_speed, self.max_speed);
         let position = (position + velocity).clamp(self.min_position, self.max_position);
         // The left wall is inelastic: the car stops dead against it.
@@ -74,9 +74,13 @@ impl Physics {
 /// [`MountainCar::DEFAULT_MAX_STEPS`].
 ///
 /// Gymnasium keeps its state in float64 and only hands out a float32 copy as
-/// the observation; this type computes and observes in f64 throughout, so its
-/// trajectories equal Gymnasium's internal ones bit for bit for the same start
-/// and actions (the start draw itself comes from our generator, not NumPy's).
+/// the observation; this type computes and observes in f64 throughout, in
+/// Gymnasium's order of evaluation, so its trajectories equal Gymnasium's
+/// internal ones bit for bit for the same start and actions (the start draw
+/// itself comes from our generator, not NumPy's) wherever the platform's
+/// `math.cos` is correctly rounded: ours ([`crate::math::cos`]) is, glibc's
+/// misrounds about 1 in 760 of the car's arguments, so on glibc a
+/// trajectory can differ from Gymnasium's in a last bit from such a step on.
 ///
 /// ```
 /// use rec_lambda::env::{ContinuousEnvironment, MountainCar};

@@ -62,7 +62,7 @@ impl ParameterScale {
     pub fn value(self, theta: f64) -> f64 {
         match self {
             ParameterScale::Linear => theta,
-            ParameterScale::Log => theta.exp(),
+            ParameterScale::Log => crate::math::exp(theta),
         }
     }
 }

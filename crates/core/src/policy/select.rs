@@ -3,6 +3,8 @@
 
 use rand::{Rng, RngExt};
 
+use crate::math::exp;
+
 /// A greedy action, ties broken uniformly at random among `A*(s)` (Eq. 4).
 /// Draws a random number only when there is a tie.
 pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
@@ -31,7 +33,7 @@ pub(super) fn boltzmann_weights(values: &[f64], temperature: f64, weights: &mut 
     let mut sum = 0.0;
     for (w, &q) in weights.iter_mut().zip(values) {
         // exp(0) = 1 exactly: the greedy actions need no call to exp.
-        *w = if q == best { 1.0 } else { ((q - best) / temperature).exp() };
+        *w = if q == best { 1.0 } else { exp((q - best) / temperature) };
         sum += *w;
     }
     sum
@@ -58,7 +60,7 @@ pub(super) fn scaled_boltzmann_weights(values: &[f64], temperature: f64, weights
             1.0
         } else {
             let scaled = 2.0 * (half - worst) / range - 1.0;
-            ((scaled - 1.0) / temperature).exp()
+            exp((scaled - 1.0) / temperature)
         };
         sum += *w;
     }

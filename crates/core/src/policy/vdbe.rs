@@ -98,6 +98,6 @@ impl Policy for VdbeSoftmax {
         // tiny φ the quotient may overflow to ∞; exp(−∞) = 0 is then the exact
         // limit. φ > 0 is validated, so 0/0 cannot arise from a finite change.
         let epsilon = &mut self.epsilon[state];
-        *epsilon += self.delta * (1.0 - (-value_change.abs() / sensitivity).exp() - *epsilon);
+        *epsilon += self.delta * (1.0 - crate::math::exp(-value_change.abs() / sensitivity) - *epsilon);
     }
 }
