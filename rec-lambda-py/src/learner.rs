@@ -1,7 +1,7 @@
-//! `Agent`: a Q(λ) learner whose policy and control are chosen by name at
-//! run time. [`build`] turns the names into concrete types once, so each
-//! policy × control combination has its own compiled step loop; Python
-//! holds it behind the object-safe [`DynLearner`].
+//! `Agent`: a Q(λ) learner whose policy and controls are chosen by name at
+//! run time. [`build`] turns the names into concrete types once, through the
+//! core's one dispatch point, so each combination has its own compiled step
+//! loop; Python holds it behind the object-safe [`DynLearner`].
 
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -9,39 +9,14 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
 use rand::RngExt;
 use rec_lambda::agent::{QLambda, Transition};
-use rec_lambda::control::{ExplorationControl, Fixed, RecGlobal, RecLocal};
+use rec_lambda::control::ExplorationControl;
 use rec_lambda::env::Environment;
-use rec_lambda::experiment::{ControlSpec, LearnerSpec, PolicyKind};
-use rec_lambda::policy::{EpsilonGreedy, MaxBoltzmann, Policy, Softmax, VdbeSoftmax};
+use rec_lambda::experiment::{ControlSpec, LearnerSpec, LearnerVisitor, with_learner};
+use rec_lambda::policy::Policy;
 use rec_lambda::run::{EpisodeEnd, Learner, LearnerError, RunRng, run_rng};
 
 use crate::convert::{self, index, index_below, insert, to_table, to_toml};
 use crate::task::{Task, TaskEnv};
-
-/// What a control has learned: REC's Gaussians (one per state for
-/// REC-local, one for REC-global), nothing for a fixed value.
-pub trait ControlInfo {
-    /// `(μ, σ)` of each Gaussian, in θ space.
-    fn gaussians(&self) -> Vec<(f64, f64)>;
-}
-
-impl ControlInfo for Fixed {
-    fn gaussians(&self) -> Vec<(f64, f64)> {
-        Vec::new()
-    }
-}
-
-impl ControlInfo for RecLocal {
-    fn gaussians(&self) -> Vec<(f64, f64)> {
-        self.learners().iter().map(|g| (g.mu(), g.sigma())).collect()
-    }
-}
-
-impl ControlInfo for RecGlobal {
-    fn gaussians(&self) -> Vec<(f64, f64)> {
-        vec![(self.learner().mu(), self.learner().sigma())]
-    }
-}
 
 /// A run's length on a [`Task`].
 #[derive(Debug, Clone, Copy)]
@@ -80,10 +55,12 @@ pub trait DynLearner: Send + Sync {
     fn run_task(&mut self, env: &mut TaskEnv, horizon: Horizon, rng: &mut RunRng) -> Result<Outcome, LearnerError>;
 }
 
-impl<P, C> DynLearner for Learner<P, C>
+impl<P, C, L, A> DynLearner for Learner<P, C, L, A>
 where
     P: Policy + Send + Sync,
-    C: ExplorationControl + ControlInfo + Send + Sync,
+    C: ExplorationControl + Send + Sync,
+    L: ExplorationControl + Send + Sync,
+    A: ExplorationControl + Send + Sync,
 {
     fn act(&mut self, state: usize, rng: &mut RunRng) -> usize {
         Learner::act(self, state, rng)
@@ -106,7 +83,9 @@ where
     }
 
     fn gaussians(&self) -> Vec<(f64, f64)> {
-        self.control.gaussians()
+        // Per state under REC-local, one for the one-Gaussian controls.
+        let states = if self.control.num_states().is_some() { self.agent.num_states() } else { 1 };
+        (0..states).filter_map(|s| self.control.gaussian(s)).map(|g| (g.mu(), g.sigma())).collect()
     }
 
     fn exploration_rates(&self) -> Option<Vec<f64>> {
@@ -120,7 +99,11 @@ where
     }
 
     fn is_finite(&self) -> bool {
-        self.agent.table().iter().all(|q| q.is_finite()) && self.policy.is_finite() && self.control.is_finite()
+        self.agent.table().iter().all(|q| q.is_finite())
+            && self.policy.is_finite()
+            && self.control.is_finite()
+            && self.lambda_control.is_finite()
+            && self.alpha_control.is_finite()
     }
 
     fn run_task(&mut self, env: &mut TaskEnv, horizon: Horizon, rng: &mut RunRng) -> Result<Outcome, LearnerError> {
@@ -135,8 +118,8 @@ where
 /// The core's run loops on one concrete task: `run_continuing` for steps of
 /// a task without episodes, `run_episode` otherwise, exactly as the CLI runs
 /// a cell (the environment draws from the learner's generator).
-fn run_on<P: Policy, C: ExplorationControl, E: Environment>(
-    learner: &mut Learner<P, C>,
+fn run_on<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationControl, E: Environment>(
+    learner: &mut Learner<P, C, L, A>,
     env: &mut E,
     horizon: Horizon,
     rng: &mut RunRng,
@@ -175,33 +158,28 @@ fn run_on<P: Policy, C: ExplorationControl, E: Environment>(
     Ok(out)
 }
 
-/// The learner `spec` describes for `states` × `actions`: the one place
-/// where the names become types (as the core's `with_learner`, which this
-/// follows arm for arm; it is not used because its visitor cannot reach
-/// REC's σ).
-pub fn build(spec: &LearnerSpec, states: usize, actions: usize) -> Result<Box<dyn DynLearner>, LearnerError> {
-    let agent = QLambda::new(states, actions, spec.agent)?;
-    let temperature = spec.policy.boltzmann_temperature;
-    match spec.policy.kind {
-        PolicyKind::Egreedy => with_control(spec, states, agent, EpsilonGreedy::new(actions)),
-        PolicyKind::Softmax => with_control(spec, states, agent, Softmax::new(actions)),
-        PolicyKind::Mbe => with_control(spec, states, agent, MaxBoltzmann::new(actions, temperature)?),
-        PolicyKind::VdbeSoftmax => with_control(spec, states, agent, VdbeSoftmax::new(states, actions, temperature)?),
+/// Boxes the learner the core's one dispatch point
+/// ([`with_learner`](rec_lambda::experiment::with_learner)) builds, so each
+/// combination of policy and controls keeps its own compiled step loop.
+struct Boxed;
+
+impl LearnerVisitor for Boxed {
+    type Output = Box<dyn DynLearner>;
+
+    fn visit<P, C, L, A>(self, learner: Learner<P, C, L, A>) -> Self::Output
+    where
+        P: Policy + Clone + Send + Sync + 'static,
+        C: ExplorationControl + Clone + Send + Sync + 'static,
+        L: ExplorationControl + Clone + Send + Sync + 'static,
+        A: ExplorationControl + Clone + Send + Sync + 'static,
+    {
+        Box::new(learner)
     }
 }
 
-fn with_control<P: Policy + Send + Sync + 'static>(
-    spec: &LearnerSpec,
-    states: usize,
-    agent: QLambda,
-    policy: P,
-) -> Result<Box<dyn DynLearner>, LearnerError> {
-    let scale = spec.policy.kind.scale();
-    Ok(match spec.control {
-        ControlSpec::Fixed { value } => Box::new(Learner::new(agent, policy, Fixed::new(value))?),
-        ControlSpec::RecLocal(rec) => Box::new(Learner::new(agent, policy, RecLocal::new(states, scale, rec))?),
-        ControlSpec::RecGlobal(rec) => Box::new(Learner::new(agent, policy, RecGlobal::new(scale, rec))?),
-    })
+/// The learner `spec` describes for `states` × `actions`.
+pub fn build(spec: &LearnerSpec, states: usize, actions: usize) -> Result<Box<dyn DynLearner>, LearnerError> {
+    with_learner(spec, states, actions, Boxed)
 }
 
 /// The learner settings of `Agent(...)`, checked by the experiment reader
@@ -712,7 +690,9 @@ impl Agent {
         let g = self.inner.gaussians();
         Ok(match self.spec.control {
             ControlSpec::Fixed { .. } => None,
-            ControlSpec::RecGlobal(_) => Some(pick(g[0]).into_pyobject(py)?.into_any().unbind()),
+            ControlSpec::RecGlobal(_) | ControlSpec::RecSegment(_) => {
+                Some(pick(g[0]).into_pyobject(py)?.into_any().unbind())
+            }
             ControlSpec::RecLocal(_) => {
                 Some(PyArray1::from_vec(py, g.into_iter().map(pick).collect()).into_any().unbind())
             }

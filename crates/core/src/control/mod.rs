@@ -101,6 +101,14 @@ pub trait ExplorationControl {
         None
     }
 
+    /// The Gaussian that `state`'s parameter is drawn from (the one
+    /// Gaussian of REC-global and REC-segment, whatever the state); `None`
+    /// for a fixed control or a state outside the control's table. For
+    /// inspection (Python's `Agent.mu`, `Agent.sigma`), not for the step loop.
+    fn gaussian(&self, _state: usize) -> Option<&GaussianReinforce> {
+        None
+    }
+
     /// Whether every number the control has learned is finite.
     fn is_finite(&self) -> bool {
         true

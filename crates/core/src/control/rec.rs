@@ -84,6 +84,10 @@ impl ExplorationControl for RecLocal {
         true
     }
 
+    fn gaussian(&self, state: usize) -> Option<&GaussianReinforce> {
+        self.learners.get(state)
+    }
+
     fn learned_mean(&self, state: usize) -> Option<f64> {
         Some(self.learners[state].mu())
     }
@@ -162,6 +166,10 @@ impl ExplorationControl for RecGlobal {
 
     fn global_mean(&self) -> Option<f64> {
         Some(self.learner.mu())
+    }
+
+    fn gaussian(&self, _state: usize) -> Option<&GaussianReinforce> {
+        Some(&self.learner)
     }
 
     fn is_finite(&self) -> bool {
@@ -268,6 +276,10 @@ impl ExplorationControl for RecSegment {
 
     fn global_mean(&self) -> Option<f64> {
         Some(self.learner.mu())
+    }
+
+    fn gaussian(&self, _state: usize) -> Option<&GaussianReinforce> {
+        Some(&self.learner)
     }
 
     fn is_finite(&self) -> bool {

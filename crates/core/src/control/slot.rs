@@ -2,7 +2,7 @@
 
 use rand::Rng;
 
-use super::{ExplorationControl, Fixed, RecGlobal, RecLocal, RecSegment, StepFeedback};
+use super::{ExplorationControl, Fixed, GaussianReinforce, RecGlobal, RecLocal, RecSegment, StepFeedback};
 use crate::policy::ParameterScale;
 
 /// Any of the four controls, chosen at run time: what the learner's λ and α
@@ -90,6 +90,10 @@ impl ExplorationControl for SlotControl {
 
     fn global_mean(&self) -> Option<f64> {
         each!(self, c => c.global_mean())
+    }
+
+    fn gaussian(&self, state: usize) -> Option<&GaussianReinforce> {
+        each!(self, c => c.gaussian(state))
     }
 
     fn is_finite(&self) -> bool {
