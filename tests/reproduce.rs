@@ -133,3 +133,52 @@ fn plot_draws_a_run_directory() {
     assert!(svg.contains("against λ (trace decay), 4 runs; bands: 95% confidence intervals over runs"), "subtitle");
     assert!(svg.contains("\nλ (trace decay)\n") && !svg.contains("\nlambda\n"), "x axis label");
 }
+
+/// `reproduce meta --quick`: every part runs, the report states each goal
+/// with a verdict per setting, and its figures are real PNGs.
+#[test]
+fn quick_meta_reproduction_reports_every_goal_and_draws_its_figures() {
+    let dir = TempDir::new().unwrap();
+    rec_lambda().args(["reproduce", "meta", "--quick", "--out", dir.path().to_str().unwrap()]).assert().success();
+    let meta = dir.path().join("meta");
+    let report = fs::read_to_string(meta.join("report.md")).unwrap();
+    for heading in [
+        "## Crawling robot",
+        "## Two-goal mountain car",
+        "### Learned λ against fixed λ (G1)",
+        "### Learned α against fixed α (G1)",
+        "### All three learned (G2)",
+        "### Reward scale (G4)",
+    ] {
+        assert!(report.contains(heading), "report lacks {heading}");
+    }
+    // Robot: 2 α × 2 advantages × 2 variants for λ; car: 2 × 3. Every row ends in a verdict.
+    let verdict_rows = |prefix: &str| {
+        report
+            .lines()
+            .filter(|l| l.starts_with(prefix))
+            .filter(|l| ["**met**", "**not met**", "**not resolved**"].iter().any(|v| l.ends_with(&format!("{v} |"))))
+            .count()
+    };
+    assert_eq!(verdict_rows("| α = 0.1, raw advantage, λ by "), 2);
+    assert_eq!(verdict_rows("| α = 0.5, normalized advantage, λ by "), 3);
+    assert_eq!(verdict_rows("| raw advantage, λ by rec-global, α by rec-segment |"), 1);
+    // The scale check ran at every factor, from its own directories.
+    for factor in ["× 0.01", "× 1 ", "× 100"] {
+        assert!(report.contains(&format!("| normalized | {factor}")), "no row for {factor}");
+    }
+    assert!(meta.join("mountain-car-two-goals/scale-100/fixed/summary.csv").exists());
+    // Every part is listed with its changes, so it can be rerun by hand.
+    assert!(report.contains("| crawler/joint-fixed | the fixed grid of exploration parameter, λ and α |"));
+    let figures = meta.join("figures");
+    for (png, size) in [
+        ("meta-crawler-lambda.png", (3200, 600)),
+        ("meta-mountain-car-two-goals-alpha.png", (1600, 600)),
+        ("meta-mountain-car-two-goals-mu-lambda.png", (1600, 600)),
+        ("meta-crawler-lambda-map-normalized.png", (760, 600)),
+    ] {
+        let bytes = fs::read(figures.join(png)).unwrap_or_else(|e| panic!("{png}: {e}"));
+        assert_eq!(png_size(&bytes), size, "{png}");
+        assert!(report.contains(&format!("(figures/{png})")), "report does not show {png}");
+    }
+}

@@ -179,6 +179,11 @@ pub struct GridValue {
 pub struct GridComparison {
     /// Which setting, e.g. "α = 1, raw advantage, λ by rec-segment".
     pub setting: String,
+    /// The setting without the variant ("α = 1, raw advantage"): the rows
+    /// of one group differ only in which REC variant learned.
+    pub group: String,
+    /// The REC variant ("rec-segment").
+    pub variant: String,
     /// REC's result.
     pub rec: Point,
     /// The best fixed value in hindsight (the first of tied maxima).
@@ -236,7 +241,16 @@ pub fn grid_comparison(setting: &str, rec: Point, grid: &[GridValue]) -> GridCom
     } else {
         GoalVerdict::NotResolved
     };
-    GridComparison { setting: setting.into(), rec, best, median, worst, verdict }
+    GridComparison {
+        setting: setting.into(),
+        group: String::new(),
+        variant: String::new(),
+        rec,
+        best,
+        median,
+        worst,
+        verdict,
+    }
 }
 
 /// The normalised score `(x − random)/(best − random)` with its standard
@@ -275,8 +289,7 @@ pub const G2_THRESHOLD: f64 = 0.9;
 /// ```
 pub fn joint_goal(x: Point, best: Point, random: Point) -> GoalVerdict {
     let t = x.mean - (G2_THRESHOLD * best.mean + (1.0 - G2_THRESHOLD) * random.mean);
-    let sem =
-        (x.sem.powi(2) + (G2_THRESHOLD * best.sem).powi(2) + ((1.0 - G2_THRESHOLD) * random.sem).powi(2)).sqrt();
+    let sem = (x.sem.powi(2) + (G2_THRESHOLD * best.sem).powi(2) + ((1.0 - G2_THRESHOLD) * random.sem).powi(2)).sqrt();
     let z = t / sem;
     if z > Z_CRITICAL {
         GoalVerdict::Met
@@ -396,8 +409,9 @@ fn learned_goal(task_dir: &Path, learned: Learned) -> Result<Vec<GridComparison>
                 at.push((control_column, variant.as_str()));
                 let rec_point = row_where(&rec, &at)?;
                 let place = if alpha.is_empty() { String::new() } else { format!("α = {alpha}, ") };
-                let setting = format!("{place}{advantage} advantage, {} by {variant}", learned.symbol());
-                out.push(grid_comparison(&setting, rec_point, &grid));
+                let group = format!("{place}{advantage} advantage");
+                let setting = format!("{group}, {} by {variant}", learned.symbol());
+                out.push(GridComparison { group, variant, ..grid_comparison(&setting, rec_point, &grid) });
             }
         }
     }
@@ -599,7 +613,8 @@ fn grid_figure(dir: &Path, task: &TaskSetup, learned: Learned) -> Result<Figure,
     let stem = format!("meta-{}-{}", task.name, grid_column);
     let table = data_table(&dir.join("figures").join("data").join(format!("{stem}.csv")), &rows)?;
     let symbol = learned.symbol();
-    let x_label = if learned == Learned::Alpha { "log₁₀ α (fixed grid)".to_string() } else { "λ (fixed grid)".into() };
+    let x_label =
+        if learned == Learned::Alpha { "log₁₀ α (fixed grid)".to_string() } else { "λ (fixed grid)".into() };
     let y_label = if task.name == "crawler" { "average reward per step" } else { "return per episode" };
     LineFigure::new(x_name, "mean")
         .series("series")
@@ -706,11 +721,8 @@ fn heat_maps(dir: &Path, task: &TaskSetup) -> Result<Vec<Figure>, MetaError> {
                 Learned::Lambda => ("lambda", "μ_λ(s)"),
                 Learned::Alpha => ("alpha", "e^μ_α(s)"),
             };
-            let alpha_note = if learned == Learned::Lambda {
-                format!(", α = {}", here.text(0, "alpha")?)
-            } else {
-                String::new()
-            };
+            let alpha_note =
+                if learned == Learned::Lambda { format!(", α = {}", here.text(0, "alpha")?) } else { String::new() };
             let labels = HeatMapLabels {
                 title: format!("Robot: learned {} per state (rec-local, {advantage}{alpha_note})", learned.symbol()),
                 value: value.into(),
@@ -780,19 +792,32 @@ fn tally(verdicts: impl IntoIterator<Item = GoalVerdict>) -> String {
     format!("met in {met} of {n} settings, not met in {not}, not resolved in {open}")
 }
 
-/// The variant with the highest mean among `rows` of one advantage, per
-/// advantage: which variant works for which parameter.
-fn best_variants(rows: &[GridComparison]) -> String {
-    let mut lines = Vec::new();
-    let mut settings: Vec<&GridComparison> = rows.iter().collect();
-    settings.sort_by(|a, b| b.rec.mean.total_cmp(&a.rec.mean));
-    if let Some(top) = settings.first() {
-        lines.push(format!("best: {} ({})", top.setting, top.rec));
+/// Which variant works: per group (α, advantage), the variants by mean,
+/// best first, and whether the best beats the next beyond chance.
+fn variant_ranking(rows: &[GridComparison]) -> Vec<String> {
+    let mut groups: Vec<&str> = Vec::new();
+    for r in rows {
+        if !groups.contains(&r.group.as_str()) {
+            groups.push(&r.group);
+        }
     }
-    if let Some(bottom) = settings.last() {
-        lines.push(format!("worst: {} ({})", bottom.setting, bottom.rec));
-    }
-    lines.join("; ")
+    groups
+        .iter()
+        .map(|g| {
+            let mut here: Vec<&GridComparison> = rows.iter().filter(|r| r.group == *g).collect();
+            here.sort_by(|a, b| b.rec.mean.total_cmp(&a.rec.mean));
+            let order = here.iter().map(|r| format!("{} {}", r.variant, r.rec)).collect::<Vec<_>>().join(" > ");
+            let margin = match here.as_slice() {
+                [first, second, ..] => {
+                    let d = compare(first.rec, second.rec);
+                    let beyond = if d.z() > Z_CRITICAL { "beyond chance" } else { "within noise" };
+                    format!(" ({} ahead of {} {beyond}, z = {:.1})", first.variant, second.variant, d.z())
+                }
+                _ => String::new(),
+            };
+            format!("- {g}: {order}{margin}")
+        })
+        .collect()
 }
 
 fn grid_table(md: &mut String, rows: &[GridComparison], symbol: &str) {
@@ -880,10 +905,12 @@ pub fn write_report(dir: &Path, setup: &MetaSetup) -> Result<PathBuf, MetaError>
         let _ = writeln!(md, "\n## {}\n", task.title);
         let _ = writeln!(md, "### Learned λ against fixed λ (G1)\n");
         grid_table(&mut md, &r.lambda, "λ");
-        let _ = writeln!(md, "\nWhich variant works for λ here: {}.\n", best_variants(&r.lambda));
+        let _ =
+            writeln!(md, "\nWhich variant works for λ here, by mean:\n\n{}\n", variant_ranking(&r.lambda).join("\n"));
         let _ = writeln!(md, "### Learned α against fixed α (G1)\n");
         grid_table(&mut md, &r.alpha, "α");
-        let _ = writeln!(md, "\nWhich variant works for α here: {}.\n", best_variants(&r.alpha));
+        let _ =
+            writeln!(md, "\nWhich variant works for α here, by mean:\n\n{}\n", variant_ranking(&r.alpha).join("\n"));
         let _ = writeln!(md, "### All three learned (G2)\n");
         let (value, lambda, alpha) = &r.reference.best_cell;
         let _ = writeln!(
@@ -895,6 +922,7 @@ pub fn write_report(dir: &Path, setup: &MetaSetup) -> Result<PathBuf, MetaError>
         for j in &r.joint {
             let _ = writeln!(md, "| {} | {} | {} | **{}** |", j.setting, j.rec, j.score, j.verdict);
         }
+        let _ = writeln!(md);
         if !r.scale.is_empty() {
             let _ = writeln!(md, "\n### Reward scale (G4)\n");
             if let Some((l, a)) = &task.scale_cell {
@@ -904,7 +932,10 @@ pub fn write_report(dir: &Path, setup: &MetaSetup) -> Result<PathBuf, MetaError>
                      cell and random policy rerun at each factor.\n"
                 );
             }
-            let _ = writeln!(md, "| advantage | factor | REC | best fixed | random | normalised score |\n|---|---|---|---|---|---|");
+            let _ = writeln!(
+                md,
+                "| advantage | factor | REC | best fixed | random | normalised score |\n|---|---|---|---|---|---|"
+            );
             for s in &r.scale {
                 for (factor, x, best, random, score) in &s.scores {
                     let _ = writeln!(md, "| {} | × {factor} | {x} | {best} | {random} | {score} |", s.advantage);
@@ -928,7 +959,8 @@ pub fn write_report(dir: &Path, setup: &MetaSetup) -> Result<PathBuf, MetaError>
     }
     let _ = writeln!(md, "## Setup\n");
     for task in &setup.tasks {
-        let _ = writeln!(md, "### {}\n\nThe shipped file as run:\n\n```toml\n{}```\n", task.title, task.experiment_toml);
+        let _ =
+            writeln!(md, "### {}\n\nThe shipped file as run:\n\n```toml\n{}```\n", task.title, task.experiment_toml);
         let _ = writeln!(md, "Each part is this file with these changes (`rec-lambda run FILE --set …` runs one):\n");
         let _ = writeln!(md, "| directory | what | keys removed | `--set` |\n|---|---|---|---|");
         for p in &task.parts {
