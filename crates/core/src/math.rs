@@ -4,10 +4,10 @@
 //! `f64::exp` and `f64::cos` call the platform's libm. glibc even chooses, at
 //! load time and by the CPU it finds, between an FMA build and a plain SSE2
 //! build of each, and the two disagree in the last bit: glibc 2.36's FMA and
-//! SSE2 `exp` differ on 720 of 10^6 arguments (q - best)/τ in [-50, 0] and on
-//! 678 of 10^6 θ in [-5, 5], its two `cos` on 680 of 10^6 arguments 3x,
-//! x in [-1.2, 0.6] (`GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA` selects the
-//! SSE2 builds). Other libms (musl, Apple's, the `libm` crate below) round
+//! SSE2 `exp` differ on 680 of 10^6 arguments (q - best)/τ in [-50, 0] and on
+//! 718 of 10^6 θ in [-5, 5], its two `cos` on 696 of 10^6 arguments 3x,
+//! x in [-1.2, 0.6] (the sample below; `GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA`
+//! selects the SSE2 builds). Other libms (musl, Apple's, the `libm` crate below) round
 //! differently again.
 //!
 //! The functions here use only IEEE 754 binary64 additions, subtractions,
@@ -36,13 +36,14 @@
 //!
 //! * [`exp`]: at most 0.507 ulp (ARM's bound for this algorithm without FMA
 //!   is 0.511), subnormal results included; 99.92% of the results are
-//!   correctly rounded (about 1 in 1,000 is not; 4 in 200,000 of the
-//!   subnormal ones). glibc's FMA `exp` is slightly better (0.506 ulp, 99.93%).
+//!   correctly rounded (2,446 of the 3.1 × 10^6 are not, 5 of them among the
+//!   200,000 subnormal ones). glibc's FMA `exp` is slightly better (0.507 ulp,
+//!   99.94%).
 //! * [`cos`]: correctly rounded on every argument of the sample and of the
 //!   table of `tests/data/math-bits.csv` (at most 0.5000 ulp). glibc's is not:
-//!   its FMA build misrounds 1,318 of the car's 10^6 arguments (0.13%; at
-//!   most 0.515 ulp), so ours differs from glibc's, and from Gymnasium's
-//!   `math.cos` on glibc, on exactly those.
+//!   its FMA build misrounds 1,393 of the car's 10^6 arguments (0.14%, about
+//!   1 in 700; at most 0.515 ulp), so ours differs from glibc's, and from
+//!   Gymnasium's `math.cos` on glibc, on exactly those.
 //!
 //! # Why not the `libm` crate
 //!
@@ -66,7 +67,7 @@
 //!   correctly rounded, so its bits are the one right answer: any other
 //!   correctly rounded `cos` (CORE-MATH's, or a later, faster one of ours)
 //!   gives the same, and the mountain car agrees with Gymnasium on glibc
-//!   wherever glibc rounds correctly (99.87% of its steps). The car calls
+//!   wherever glibc rounds correctly (99.86% of the car's arguments). The car calls
 //!   `cos` once a step, next to a Q(λ) update over a long trace;
 //! * a crate's bits are those of a version: `libm` has been replacing
 //!   routines by correctly rounded ports, and a semver-compatible update
@@ -77,7 +78,8 @@
 //! * `exp` is ARM optimized-routines' `math/exp.c` (Szabolcs Nagy, 2018;
 //!   MIT OR Apache-2.0 WITH LLVM-exception), which glibc (since 2.28) and
 //!   musl (since 1.1.20) use too: operation for operation it is glibc's SSE2
-//!   `exp` (the same bits on all 3.1 × 10^6 arguments above).
+//!   `exp` (the same bits on all 3.1 × 10^6 arguments above; glibc's FMA
+//!   build differs on 1,698 of them).
 //!   `x = k ln2/128 + r`, `|r| <= ln2/256`, `e^x = 2^(k/128) e^r`, with
 //!   2^(k/128) from a 128-entry table and `e^r - 1` a degree-5 polynomial.
 //! * `cos` reduces `x` to `r = x - n pi/2`, `|r| <= pi/4`, as a double-double:

@@ -139,7 +139,7 @@ fn set_state_refuses_impossible_states() {
 /// with force 0.001, gravity 0.0025, max_speed 0.07, positions [−1.2, 0.6],
 /// goal_position 0.5, goal_velocity 0. `math.cos` is the platform's; here it
 /// is the correctly rounded `rec_lambda::math::cos`, which glibc's `cos`
-/// differs from on about 1 in 760 of the car's arguments (two of the
+/// differs from on about 1 in 700 of the car's arguments (two of the
 /// trajectories below meet one: the 9th and 17th seeded starts, at steps 117
 /// and 99, where the velocities then differ in the last bit).
 fn gymnasium_step(position: f64, velocity: f64, action: i64) -> (f64, f64, bool) {

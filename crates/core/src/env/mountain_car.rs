@@ -79,7 +79,7 @@ impl Physics {
 /// internal ones bit for bit for the same start and actions (the start draw
 /// itself comes from our generator, not NumPy's) wherever the platform's
 /// `math.cos` is correctly rounded: ours ([`crate::math::cos`]) is, glibc's
-/// misrounds about 1 in 760 of the car's arguments, so on glibc a
+/// misrounds about 1 in 700 of the car's arguments, so on glibc a
 /// trajectory can differ from Gymnasium's in a last bit from such a step on.
 ///
 /// ```
