@@ -13,6 +13,8 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use rec_lambda_sweep::schema::{Notation, significant};
+
 use crate::claims::{Point, Z_CRITICAL, compare};
 use crate::plot::{Band, HeatMapLabels, LineFigure, PlotError, heatmap};
 use crate::results::{ResultsError, ResultsTable};
@@ -829,7 +831,7 @@ fn grid_table(md: &mut String, rows: &[GridComparison], symbol: &str) {
         let d = compare(c.rec, c.best.point);
         let _ = writeln!(
             md,
-            "| {} | {} | {symbol} = {}: {} | {symbol} = {}: {} | {symbol} = {}: {} | {:.3} ({:.1}) | **{}** |",
+            "| {} | {} | {symbol} = {}: {} | {symbol} = {}: {} | {symbol} = {}: {} | {} ({:.1}) | **{}** |",
             c.setting,
             c.rec,
             c.best.value,
@@ -838,11 +840,52 @@ fn grid_table(md: &mut String, rows: &[GridComparison], symbol: &str) {
             c.median.point,
             c.worst.value,
             c.worst.point,
-            d.delta,
+            significant(d.delta, Notation::Fixed),
             d.z(),
             c.verdict
         );
     }
+}
+
+/// The summed wall times of every cell of every part, from their timing
+/// files (a resumed run keeps the time of the cell's computation).
+fn compute_seconds(dir: &Path, setup: &MetaSetup) -> f64 {
+    let mut total = 0.0;
+    for task in &setup.tasks {
+        for part in &task.parts {
+            let file = dir.join(&task.name).join(&part.dir).join(rec_lambda_sweep::driver::TIMING_FILE);
+            let timing: Option<rec_lambda_sweep::driver::Timing> =
+                fs::read_to_string(&file).ok().and_then(|t| serde_json::from_str(&t).ok());
+            total += timing.map_or(0.0, |t| t.cells.iter().map(|c| c.seconds).sum());
+        }
+    }
+    total
+}
+
+/// μ_λ of the per-episode variant early and late in the runs, under each
+/// advantage: how fast the raw advantage throws μ to a bound.
+fn early_mu(task_dir: &Path) -> Result<Vec<String>, MetaError> {
+    let curves = ResultsTable::curves(task_dir.join(Part::LambdaRec.name()))?;
+    let global = curves.filter("lambda_control", "rec-global")?;
+    if global.is_empty() {
+        return Ok(Vec::new());
+    }
+    let last = global.distinct("end")?.last().cloned().unwrap_or_default();
+    let mut lines = Vec::new();
+    for advantage in global.distinct("advantage")? {
+        let here = global.filter("advantage", &advantage)?;
+        let mut cells = Vec::new();
+        for end in ["1", "2", "5", "20", last.as_str()] {
+            let at = here.filter("end", end)?;
+            if at.is_empty() {
+                continue;
+            }
+            let p = Point { mean: at.number(0, "mu_lambda")?, sem: at.number(0, "mu_lambda_sem")? };
+            cells.push(format!("episode {end}: {p}"));
+        }
+        lines.push(format!("| {advantage} | {} |", cells.join(" · ")));
+    }
+    Ok(lines)
 }
 
 /// Draws the figures and writes `<dir>/report.md` for the meta reproduction
@@ -859,12 +902,14 @@ pub fn write_report(dir: &Path, setup: &MetaSetup) -> Result<PathBuf, MetaError>
     let _ = writeln!(md, "# Beyond the paper: REC learns λ and α\n");
     let _ = writeln!(
         md,
-        "Made by `{}` (rec-lambda {}) in {:.1} s on {} threads. The paper leaves the meta-learning of λ and α \
-         open; docs/MODEL.md §7 defines what is learned here and how.\n",
+        "Made by `{}` (rec-lambda {}) on {} threads; the cells' computations took {:.0} s summed over \
+         cells (whenever computed; this invocation took {:.1} s). The paper leaves the meta-learning of λ and \
+         α open; docs/MODEL.md §7 defines what is learned here and how.\n",
         setup.command,
         env!("CARGO_PKG_VERSION"),
+        setup.threads,
+        compute_seconds(dir, setup),
         setup.wall_time_seconds,
-        setup.threads
     );
     // The headline, from the verdicts.
     let all = |f: &dyn Fn(&TaskResults) -> Vec<GoalVerdict>| results.iter().flat_map(|(_, r)| f(r)).collect::<Vec<_>>();
@@ -907,6 +952,15 @@ pub fn write_report(dir: &Path, setup: &MetaSetup) -> Result<PathBuf, MetaError>
         grid_table(&mut md, &r.lambda, "λ");
         let _ =
             writeln!(md, "\nWhich variant works for λ here, by mean:\n\n{}\n", variant_ranking(&r.lambda).join("\n"));
+        let early = early_mu(&dir.join(&task.name))?;
+        if !early.is_empty() {
+            let _ = writeln!(
+                md,
+                "μ_λ of rec-global (mean over runs ± s.e.; its bounds are 0 and 1): a mean between the bounds with \
+                 a large s.e. early on is runs thrown to either bound.\n\n| advantage | μ_λ |\n|---|---|\n{}\n",
+                early.join("\n")
+            );
+        }
         let _ = writeln!(md, "### Learned α against fixed α (G1)\n");
         grid_table(&mut md, &r.alpha, "α");
         let _ =
