@@ -5,6 +5,7 @@ pub mod meta;
 pub mod model;
 pub mod reproduce;
 pub mod run;
+pub mod sensitivity;
 pub mod trace;
 
 /// `1 cell`, `2 cells`: `n` and `noun`, plural unless `n` is 1.

@@ -28,6 +28,8 @@ enum Which {
     Fig3,
     /// Both.
     All,
+    /// Every claim of both again under one-at-a-time changes of the choices the paper left open.
+    Sensitivity,
     /// Beyond the paper: REC learns λ and α too, against fixed grids (docs/MODEL.md §7).
     Meta,
 }
@@ -40,7 +42,7 @@ pub struct ReproduceArgs {
     /// A small profile (few runs, a coarse λ grid) through the same code path: seconds, not minutes.
     #[arg(long)]
     quick: bool,
-    /// Base directory: results go to <OUT>/fig2 and <OUT>/fig3 (meta: <OUT>/meta).
+    /// Base directory: results go to <OUT>/fig2 and <OUT>/fig3 (sensitivity: <OUT>/sensitivity; meta: <OUT>/meta).
     #[arg(long, default_value = "results")]
     out: PathBuf,
     /// Worker threads [default: all cores].
@@ -58,6 +60,7 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
         Which::Fig2 => &[Paper::Figure2],
         Which::Fig3 => &[Paper::Figure3],
         Which::All => &[Paper::Figure2, Paper::Figure3],
+        Which::Sensitivity => return super::sensitivity::reproduce(&args.out, args.quick, args.seed, threads),
         Which::Meta => return super::meta::reproduce(&args.out, args.quick, args.seed, threads),
     };
     for &figure in figures {
@@ -80,11 +83,16 @@ fn quick_overrides(figure: Paper) -> &'static [&'static str] {
     }
 }
 
-fn run_figure(figure: Paper, dir: &Path, args: &ReproduceArgs, threads: usize) -> Result<Setup> {
-    let text = match figure {
+/// The shipped experiment file of `figure`.
+pub(super) fn figure_toml(figure: Paper) -> &'static str {
+    match figure {
         Paper::Figure2 => FIG2_TOML,
         Paper::Figure3 => FIG3_TOML,
-    };
+    }
+}
+
+fn run_figure(figure: Paper, dir: &Path, args: &ReproduceArgs, threads: usize) -> Result<Setup> {
+    let text = figure_toml(figure);
     let mut changes: Vec<String> = Vec::new();
     if args.quick {
         changes.extend(quick_overrides(figure).iter().map(|s| s.to_string()));
@@ -92,30 +100,13 @@ fn run_figure(figure: Paper, dir: &Path, args: &ReproduceArgs, threads: usize) -
     if let Some(seed) = args.seed {
         changes.push(format!("run.seed={seed}"));
     }
-    let rec = experiment(text, &changes)?;
-    // Resumes an interrupted reproduction of the same profile; replaces another profile's results.
-    let options = Options { shard: None, force: true };
-    execute(&rec, &dir.join("rec"), threads, options)?;
-
-    // Beyond the paper: each policy under fixed parameters, on a coarse λ grid.
+    let rec = run_rec(figure, &dir.join("rec"), &changes, threads)?;
+    // As many runs as the REC experiment, at most 50 on the car.
     let fixed_runs = match figure {
         Paper::Figure2 => rec.runs,
         Paper::Figure3 => rec.runs.min(50),
     };
-    for policy in PolicyKind::ALL {
-        let name = policy.name();
-        let values: Vec<String> = paper::fixed_grid(policy).iter().map(f64::to_string).collect();
-        let mut fixed_changes = changes.clone();
-        fixed_changes.extend([
-            format!("exploration.policy={name}"),
-            "exploration.control=fixed".into(),
-            format!("exploration.value=[{}]", values.join(", ")),
-            "agent.lambda=[0, 0.5, 1]".into(),
-            format!("run.runs={fixed_runs}"),
-        ]);
-        let fixed = experiment(text, &fixed_changes)?;
-        execute(&fixed, &dir.join(format!("fixed-{name}")), threads, options)?;
-    }
+    run_fixed(figure, dir, &changes, fixed_runs, threads)?;
     let mut command = format!("rec-lambda reproduce {}", figure.name());
     if args.quick {
         command += " --quick";
@@ -139,11 +130,45 @@ fn run_figure(figure: Paper, dir: &Path, args: &ReproduceArgs, threads: usize) -
     })
 }
 
+/// How `reproduce` treats an output directory: it resumes an interrupted
+/// reproduction of the same profile and replaces another profile's results.
+pub(super) const RESUME: Options = Options { shard: None, force: true };
+
+/// Runs `figure`'s shipped experiment file with `changes` into `out`.
+pub(super) fn run_rec(figure: Paper, out: &Path, changes: &[String], threads: usize) -> Result<Experiment> {
+    let rec = experiment(figure_toml(figure), changes)?;
+    execute(&rec, out, threads, RESUME)?;
+    Ok(rec)
+}
+
+/// Beyond the paper: each policy of `figure` under fixed parameters, on a
+/// coarse λ grid, into `dir/fixed-<policy>`, with `changes` and `fixed_runs`
+/// runs per cell.
+pub(super) fn run_fixed(figure: Paper, dir: &Path, changes: &[String], fixed_runs: u64, threads: usize) -> Result<()> {
+    let text = figure_toml(figure);
+    for policy in PolicyKind::ALL {
+        let name = policy.name();
+        let values: Vec<String> = paper::fixed_grid(policy).iter().map(f64::to_string).collect();
+        let mut fixed_changes = changes.to_vec();
+        fixed_changes.extend([
+            format!("exploration.policy={name}"),
+            "exploration.control=fixed".into(),
+            format!("exploration.value=[{}]", values.join(", ")),
+            "agent.lambda=[0, 0.5, 1]".into(),
+            format!("run.runs={fixed_runs}"),
+        ]);
+        let fixed = experiment(text, &fixed_changes)?;
+        execute(&fixed, &dir.join(format!("fixed-{name}")), threads, RESUME)?;
+    }
+    Ok(())
+}
+
 fn join(values: &[f64]) -> String {
     values.iter().map(f64::to_string).collect::<Vec<_>>().join(", ")
 }
 
-fn experiment(text: &str, changes: &[String]) -> Result<Experiment> {
+/// Experiment `text` with `changes` (`key=value`, as `--set`) applied.
+pub(super) fn experiment(text: &str, changes: &[String]) -> Result<Experiment> {
     let overrides = changes.iter().map(|c| Override::parse(c)).collect::<Result<Vec<_>, _>>()?;
     Ok(Experiment::from_toml(text, &overrides)?)
 }

@@ -30,3 +30,4 @@ pub mod meta;
 pub mod paper;
 pub mod plot;
 pub mod results;
+pub mod sensitivity;

@@ -326,17 +326,57 @@ fn draw_heat_maps(dir: &Path, summary: &ResultsTable, lambda: &str) -> Result<Ve
     Ok(figures)
 }
 
-/// REC against the best fixed value chosen in hindsight, per policy, α and λ
-/// of the fixed grid: table rows and a one-line summary.
-fn rec_versus_fixed(dir: &Path, rec: &ResultsTable) -> Result<(Vec<String>, String), ResultsError> {
-    let mut rows = Vec::new();
-    let (mut wins, mut losses, mut ties) = (0, 0, 0);
-    for policy in PolicyKind::ALL {
-        let fixed_dir = fixed_dir(dir, policy);
+/// A fixed value of a policy's grid and its result at one (α, λ).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FixedValue {
+    /// The value, as written in the `value` column.
+    pub value: String,
+    /// Its mean and standard error over runs.
+    pub point: Point,
+}
+
+/// REC against one policy's fixed grid at one (α, λ): the best, the median
+/// and the worst fixed value by mean.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FixedComparison {
+    /// The policy.
+    pub policy: PolicyKind,
+    /// α, as written in the summaries.
+    pub alpha: String,
+    /// λ, as written in the summaries.
+    pub lambda: String,
+    /// REC's result there.
+    pub rec: Point,
+    /// The highest mean of the grid (the first of tied maxima): the best
+    /// value chosen in hindsight.
+    pub best: FixedValue,
+    /// The middle value when the grid is ranked by mean (the lower of the
+    /// two middle ones for an even grid; stable for ties).
+    pub median: FixedValue,
+    /// The lowest mean of the grid (the first of tied minima).
+    pub worst: FixedValue,
+}
+
+/// REC (`rec`, a REC summary) against each policy's fixed-parameter sweep
+/// (`fixed`: the policy and its results directory; a directory without
+/// `summary.csv` is skipped), at every (α, λ) both have, in the order of
+/// `fixed`, then α, then λ as the fixed summary lists them.
+///
+/// # Errors
+///
+/// A fixed summary cannot be read, or a summary lacks the `policy`, `alpha`,
+/// `lambda`, `value`, `mean` or `sem` column or a number there.
+pub fn fixed_comparisons(
+    rec: &ResultsTable,
+    fixed: &[(PolicyKind, PathBuf)],
+) -> Result<Vec<FixedComparison>, ResultsError> {
+    let mut comparisons = Vec::new();
+    for (policy, fixed_dir) in fixed {
+        let policy = *policy;
         if !fixed_dir.join("summary.csv").exists() {
             continue;
         }
-        let fixed = ResultsTable::summary(&fixed_dir)?;
+        let fixed = ResultsTable::summary(fixed_dir)?;
         let name = policy.name();
         for alpha in fixed.distinct("alpha")? {
             for lambda in fixed.distinct("lambda")? {
@@ -348,38 +388,83 @@ fn rec_versus_fixed(dir: &Path, rec: &ResultsTable) -> Result<(Vec<String>, Stri
                 let point = |t: &ResultsTable, r: usize| -> Result<Point, ResultsError> {
                     Ok(Point { mean: t.number(r, MEAN)?, sem: t.number(r, SEM)? })
                 };
-                let mut best = 0;
+                let value = |r: usize| -> Result<FixedValue, ResultsError> {
+                    Ok(FixedValue { value: here.text(r, "value")?.to_string(), point: point(&here, r)? })
+                };
+                let means: Vec<f64> = (0..here.len()).map(|r| here.number(r, MEAN)).collect::<Result<_, _>>()?;
+                let (mut best, mut worst) = (0, 0);
                 for r in 1..here.len() {
-                    if here.number(r, MEAN)? > here.number(best, MEAN)? {
+                    if means[r] > means[best] {
                         best = r;
                     }
+                    if means[r] < means[worst] {
+                        worst = r;
+                    }
                 }
-                let (rec_point, best_point) = (point(&rec_row, 0)?, point(&here, best)?);
-                let d = compare(rec_point, best_point);
-                match d.verdict() {
-                    Verdict::Agrees => wins += 1,
-                    Verdict::Disagrees => losses += 1,
-                    Verdict::NotResolved => ties += 1,
-                }
-                let outcome = match d.verdict() {
-                    Verdict::Agrees => "REC better",
-                    Verdict::Disagrees => "fixed better",
-                    Verdict::NotResolved => "no significant difference",
-                };
-                rows.push(format!(
-                    "| {name} | {alpha} | {lambda} | {rec_point} | {} = {} | {best_point} | {:.1} | {outcome} |",
-                    policy.parameter_symbol(),
-                    here.text(best, "value")?,
-                    d.z()
-                ));
+                let mut ranked: Vec<usize> = (0..here.len()).collect();
+                ranked.sort_by(|&a, &b| means[a].total_cmp(&means[b]));
+                let median = ranked[(ranked.len() - 1) / 2];
+                comparisons.push(FixedComparison {
+                    policy,
+                    alpha: alpha.clone(),
+                    lambda: lambda.clone(),
+                    rec: point(&rec_row, 0)?,
+                    best: value(best)?,
+                    median: value(median)?,
+                    worst: value(worst)?,
+                });
             }
         }
     }
+    Ok(comparisons)
+}
+
+/// The fixed-parameter directories of a reproduction directory, one per policy.
+fn fixed_dirs(dir: &Path) -> Vec<(PolicyKind, PathBuf)> {
+    PolicyKind::ALL.into_iter().map(|p| (p, fixed_dir(dir, p))).collect()
+}
+
+/// REC against the best fixed value chosen in hindsight, and against the
+/// median and the worst value of the grid, per policy, α and λ of the fixed
+/// grid: table rows and a summary.
+fn rec_versus_fixed(dir: &Path, rec: &ResultsTable) -> Result<(Vec<String>, String), ResultsError> {
+    let mut rows = Vec::new();
+    // Wins, losses and ties against the best, the median and the worst.
+    let mut counts = [(0, 0, 0); 3];
+    for c in fixed_comparisons(rec, &fixed_dirs(dir))? {
+        let mut cells = Vec::new();
+        for (pick, count) in [&c.best, &c.median, &c.worst].into_iter().zip(counts.iter_mut()) {
+            let d = compare(c.rec, pick.point);
+            match d.verdict() {
+                Verdict::Agrees => count.0 += 1,
+                Verdict::Disagrees => count.1 += 1,
+                Verdict::NotResolved => count.2 += 1,
+            }
+            cells.push(format!("{} = {}: {} | {:.1}", c.policy.parameter_symbol(), pick.value, pick.point, d.z()));
+        }
+        let outcome = match compare(c.rec, c.best.point).verdict() {
+            Verdict::Agrees => "REC better",
+            Verdict::Disagrees => "fixed better",
+            Verdict::NotResolved => "no significant difference",
+        };
+        rows.push(format!(
+            "| {} | {} | {} | {} | {} | {outcome} |",
+            c.policy.name(),
+            c.alpha,
+            c.lambda,
+            c.rec,
+            cells.join(" | ")
+        ));
+    }
+    let [(wins, losses, ties), median, worst] = counts;
     let total = wins + losses + ties;
     let summary = format!(
         "Of {total} (policy, α, λ) settings, REC beats the best fixed value chosen in hindsight in {wins}, \
          loses in {losses}, and is within noise in {ties} (z-test, 5%). The best fixed value is picked \
-         after seeing the results, which favours it; REC needs no tuning."
+         after seeing the results, which favours it; REC needs no tuning. The fair comparison for a method that \
+         removes tuning is an untuned choice: REC beats the median value of the grid in {} of {total} settings \
+         (loses to it in {}, within noise in {}) and the worst value in {} (loses in {}, within noise in {}).",
+        median.0, median.1, median.2, worst.0, worst.1, worst.2
     );
     Ok((rows, summary))
 }
@@ -391,13 +476,25 @@ fn rec_versus_fixed(dir: &Path, rec: &ResultsTable) -> Result<(Vec<String>, Stri
 /// A summary of `dir` is missing or unreadable, or lacks a column or number
 /// a claim needs (see [`claims`]).
 pub fn check_claims(dir: &Path, paper: Paper) -> Result<Vec<Claim>, ResultsError> {
-    let rec = ResultsTable::summary(dir.join("rec"))?;
+    let fixed: Vec<PathBuf> = fixed_dirs(dir).into_iter().map(|(_, d)| d).collect();
+    check_claims_in(&dir.join("rec"), &fixed, paper)
+}
+
+/// Checks the claims of `paper` on the REC results in `rec` and the
+/// fixed-parameter results in `fixed` (directories without `summary.csv`
+/// are skipped; only Figure 2's robustness claim reads them): the checks of
+/// [`check_claims`], on results anywhere.
+///
+/// # Errors
+///
+/// As [`check_claims`].
+pub fn check_claims_in(rec: &Path, fixed: &[PathBuf], paper: Paper) -> Result<Vec<Claim>, ResultsError> {
+    let rec = ResultsTable::summary(rec)?;
     match paper {
         Paper::Figure2 => {
             let mut all = claims::figure2(&rec)?;
-            let fixed: Vec<ResultsTable> = PolicyKind::ALL
-                .into_iter()
-                .map(|p| fixed_dir(dir, p))
+            let fixed: Vec<ResultsTable> = fixed
+                .iter()
                 .filter(|d| d.join("summary.csv").exists())
                 .map(ResultsTable::summary)
                 .collect::<Result<_, _>>()?;
@@ -496,7 +593,8 @@ pub fn write_report(dir: &Path, paper: Paper, setup: &Setup) -> Result<PathBuf, 
         let _ = writeln!(md, "## Beyond the paper: REC against the best fixed parameter\n\n{summary}\n");
         let _ = writeln!(
             md,
-            "| policy | α | λ | REC | best fixed | its result | z | outcome |\n|---|---|---|---|---|---|---|---|"
+            "| policy | α | λ | REC | best fixed: its result | z | median fixed | z | worst fixed | z | outcome against the best |\n\
+             |---|---|---|---|---|---|---|---|---|---|---|"
         );
         for r in rows {
             let _ = writeln!(md, "{r}");
