@@ -59,16 +59,18 @@
 //! * its `exp` (FreeBSD's `e_exp`) is not correctly rounded on 7.9% of the
 //!   arguments (ours: 0.08%), differs from glibc's on 9.7% of the (q - best)/τ
 //!   above (ours: on the 0.07% where glibc's own two builds disagree), and is
-//!   twice as slow: 15.8 ns a call against 7.9 ns for ours and 7.3 ns for
-//!   glibc's (criterion, scrambled arguments in [-50, 0]). `exp` is the hot
-//!   path of Softmax, Max-Boltzmann and VDBE-Softmax;
-//! * its `cos` (FreeBSD's `k_cos`) is faster than ours (10.3 ns against 43 ns;
-//!   glibc's 11.4 ns) but misrounds 2.9% of the car's arguments. Ours is
+//!   twice as slow: 10.8 ns a call against 5.4 ns for ours and 4.9 ns for
+//!   glibc's FMA build (criterion, scrambled arguments in [-50, 0], one
+//!   core). `exp` is the hot path of Softmax, Max-Boltzmann and VDBE-Softmax;
+//! * its `cos` (FreeBSD's `k_cos`) is faster than ours (7.8 ns against
+//!   29.8 ns; glibc's 8.4 ns) but misrounds 2.9% of the car's arguments. Ours is
 //!   correctly rounded, so its bits are the one right answer: any other
 //!   correctly rounded `cos` (CORE-MATH's, or a later, faster one of ours)
 //!   gives the same, and the mountain car agrees with Gymnasium on glibc
-//!   wherever glibc rounds correctly (99.86% of the car's arguments). The car calls
-//!   `cos` once a step, next to a Q(λ) update over a long trace;
+//!   wherever glibc rounds correctly (99.86% of the car's arguments). The
+//!   price: the car calls `cos` once a step, and the two-goal car's
+//!   ε-greedy steps are about 19% slower than with glibc's `cos` (one core,
+//!   best of 12 runs; 6% more instructions a step under callgrind);
 //! * a crate's bits are those of a version: `libm` has been replacing
 //!   routines by correctly rounded ports, and a semver-compatible update
 //!   could change every golden file unless pinned with `=`.
