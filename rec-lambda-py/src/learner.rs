@@ -111,6 +111,7 @@ where
             TaskEnv::Crawler(e) => run_on(self, e, horizon, rng),
             TaskEnv::MountainCar(e) => run_on(self, e, horizon, rng),
             TaskEnv::TwoGoal(e) => run_on(self, e, horizon, rng),
+            TaskEnv::Model(e) => run_on(self, e, horizon, rng),
         }
     }
 }

@@ -1,12 +1,13 @@
-//! `Task`: the built-in tasks (crawling robot, mountain car, two-goal
-//! mountain car) as Rust environments for Python.
+//! `Task`: the built-in tasks (crawling robot, the mountain cars,
+//! Gymnasium's toy-text tasks) as Rust environments for Python.
 
 use numpy::PyArray1;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rec_lambda::env::{
-    ContinuousEnvironment, CrawlingRobot, Environment, GridEncoder, MountainCar, Tabular, TwoGoalMountainCar,
+    ContinuousEnvironment, CrawlingRobot, Environment, GridEncoder, ModelEnvironment, MountainCar, Tabular,
+    TwoGoalMountainCar,
 };
 use rec_lambda::experiment::{EnvironmentKind, EnvironmentSpec};
 use rec_lambda::run::{RunRng, run_rng};
@@ -19,8 +20,8 @@ type Bounds<'a> = (&'a [f64], &'a [f64]);
 /// Two float64 arrays, `(lows, highs)`, for Python.
 type PyBounds<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
 
-/// The tasks a [`Task`] can be.
-pub const TASK_KINDS: [&str; 3] = ["crawler", "mountain-car", "two-goal-mountain-car"];
+/// The tasks a [`Task`] can be: every built-in one.
+pub const TASK_KINDS: [&str; EnvironmentKind::NAMES.len()] = EnvironmentKind::NAMES;
 
 /// A built-in task as its concrete type. (The crawler carries its reward
 /// model inline; boxing it would add an indirection to every step.)
@@ -30,6 +31,8 @@ pub enum TaskEnv {
     Crawler(CrawlingRobot),
     MountainCar(Tabular<MountainCar, GridEncoder>),
     TwoGoal(Tabular<TwoGoalMountainCar, GridEncoder>),
+    /// Gymnasium's toy-text tasks: a finite MDP's table.
+    Model(ModelEnvironment),
 }
 
 macro_rules! each {
@@ -38,6 +41,7 @@ macro_rules! each {
             TaskEnv::Crawler($e) => $body,
             TaskEnv::MountainCar($e) => $body,
             TaskEnv::TwoGoal($e) => $body,
+            TaskEnv::Model($e) => $body,
         }
     };
 }
@@ -54,10 +58,15 @@ impl TaskEnv {
                 let car = TwoGoalMountainCar::new(settings.clone()).map_err(|e| grid(&e))?;
                 TaskEnv::TwoGoal(Tabular::grid(car, bins).map_err(|e| grid(&e))?)
             }
-            other => {
+            EnvironmentSpec::FrozenLake(lake) => {
+                TaskEnv::Model(ModelEnvironment::new(lake.model().map_err(|e| grid(&e))?))
+            }
+            EnvironmentSpec::CliffWalking(cliff) => TaskEnv::Model(ModelEnvironment::new(cliff.model())),
+            EnvironmentSpec::Taxi(taxi) => TaskEnv::Model(ModelEnvironment::new(taxi.model().map_err(|e| grid(&e))?)),
+            EnvironmentSpec::Custom(_) => {
                 return Err(PyValueError::new_err(format!(
-                    "{:?} is not available as a Task: use one of {} (run it with run_experiment)",
-                    other.kind(),
+                    "{:?} is not available as a Task: use one of {}",
+                    spec.kind(),
                     TASK_KINDS.join(", ")
                 )));
             }
@@ -66,7 +75,7 @@ impl TaskEnv {
 
     fn continuous(&self) -> Option<(&[f64], Bounds<'_>)> {
         match self {
-            TaskEnv::Crawler(_) => None,
+            TaskEnv::Crawler(_) | TaskEnv::Model(_) => None,
             TaskEnv::MountainCar(t) => Some((t.env().observation(), t.env().observation_bounds())),
             TaskEnv::TwoGoal(t) => Some((t.env().observation(), t.env().observation_bounds())),
         }
@@ -80,12 +89,14 @@ impl TaskEnv {
 /// Task(kind, *, seed=0, time_limit=True, **settings)
 ///
 /// A built-in task, `kind` one of `crawler`, `mountain-car`,
-/// `two-goal-mountain-car`, with the experiment file's `[environment]`
-/// settings as keyword arguments (`reward_noise_sd=0.0`, `bins=[20, 20]`,
-/// `right_goal_reward=100.0`, ...), checked as the CLI checks them. States
-/// are indices (the mountain cars on their position × velocity grid);
-/// `observation` is the continuous state of the cars. `step` truncates at
-/// the task's step limit (200, 1000; the crawler has none) unless
+/// `two-goal-mountain-car`, `frozen-lake`, `cliff-walking`, `taxi` (the
+/// last three equal to Gymnasium's FrozenLake-v1, CliffWalking-v1 and
+/// Taxi-v4), with the experiment file's `[environment]` settings as keyword
+/// arguments (`reward_noise_sd=0.0`, `bins=[20, 20]`, `map_name="8x8"`,
+/// ...), checked as the CLI checks them. States are indices (the mountain
+/// cars on their position × velocity grid); `observation` is the continuous
+/// state of the cars. `step` truncates at the task's step limit (200, 1000,
+/// Gymnasium's for the toy-text tasks; the crawler has none) unless
 /// `time_limit=False`. Passed to `Agent.train`, the whole run happens in
 /// Rust.
 #[pyclass(module = "rec_lambda._core", name = "Task")]

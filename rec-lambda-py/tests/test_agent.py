@@ -179,3 +179,51 @@ def test_frozen_lake_beats_random_by_far():
     random /= 1000
     assert random < 0.05
     assert greedy > 0.6, f"greedy success rate {greedy}, random {random}"
+
+
+@pytest.mark.parametrize(
+    "kind,settings,gym_id,gym_kwargs",
+    [
+        ("cliff-walking", {}, "CliffWalking-v1", {}),
+        ("frozen-lake", {"is_slippery": False}, "FrozenLake-v1", {"is_slippery": False}),
+        ("frozen-lake", {"map_name": "8x8", "is_slippery": False}, "FrozenLake-v1", {"map_name": "8x8", "is_slippery": False}),
+    ],
+)
+def test_toy_text_tasks_step_as_gymnasium(kind, settings, gym_id, gym_kwargs):
+    # The deterministic variants: the same actions give the same states, rewards and ends.
+    task, env = Task(kind, **settings), gym.make(gym_id, **gym_kwargs)
+    assert (task.n_states, task.n_actions) == (env.observation_space.n, env.action_space.n)
+    rng = np.random.default_rng(0)
+    state, (gym_state, _) = task.reset(), env.reset(seed=0)
+    assert state == gym_state
+    for _ in range(300):
+        action = int(rng.integers(task.n_actions))
+        mine = task.step(action)
+        theirs = env.step(action)[:4]
+        assert mine == (int(theirs[0]), float(theirs[1]), theirs[2], theirs[3])
+        if mine[2] or mine[3]:
+            state, (gym_state, _) = task.reset(), env.reset()
+            assert state == gym_state
+
+
+@pytest.mark.parametrize("kind,settings", [("cliff-walking", {}), ("frozen-lake", {"is_slippery": False})])
+def test_toy_text_tasks_train_in_rust_as_the_per_step_loop(kind, settings):
+    # Deterministic variants: Agent.train draws the task's randomness from the agent's generator.
+    fast_task, slow_task = Task(kind, **settings), Task(kind, **settings)
+    fast = make("egreedy", "rec-local", fast_task.n_states, fast_task.n_actions, gamma=0.99)
+    slow = make("egreedy", "rec-local", slow_task.n_states, slow_task.n_actions, gamma=0.99)
+    returns = fast.train(fast_task, episodes=20)
+    assert np.array_equal(per_step_episodes(slow, slow_task, 20), returns)
+    assert np.array_equal(fast.q, slow.q)
+    assert fast.q.any()
+
+
+def test_taxi_task_learns_in_rust():
+    task = Task("taxi")
+    assert (task.n_states, task.n_actions) == (500, 6)
+    agent = make("egreedy", "fixed", 500, 6, alpha=0.5, lambda_=0.5)
+    returns = agent.train(task, episodes=2000)
+    # Uniformly random play averages far below −200 per episode (200 steps, illegal moves −10);
+    # a learned policy delivers the passenger (+20) within the step limit.
+    assert returns[:50].mean() < -200
+    assert returns[-100:].mean() > 0

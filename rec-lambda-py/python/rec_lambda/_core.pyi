@@ -94,7 +94,7 @@ class Agent:
     def seed(self) -> int: ...
 
 class Task:
-    """A built-in task (crawler, mountain-car, two-goal-mountain-car) as a Rust environment."""
+    """A built-in task (crawler, mountain-car, two-goal-mountain-car, frozen-lake, cliff-walking, taxi) as a Rust environment."""
 
     def __init__(self, kind: str, *, seed: int = 0, time_limit: bool = True, **settings: Any) -> None: ...
     def reset(self, seed: Optional[int] = None) -> int:
