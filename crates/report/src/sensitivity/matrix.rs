@@ -239,7 +239,10 @@ mod tests {
 
     #[test]
     fn wrap_breaks_at_spaces_within_the_width() {
-        assert_eq!(wrap("Robot, α = 1.0: λ matters little.", 16), ["Robot, α = 1.0:", "λ matters little."]);
+        assert_eq!(wrap("one two three", 7), ["one two", "three"]);
+        assert_eq!(wrap("one two three", 6), ["one", "two", "three"]);
+        // Characters, not bytes: α, β and γ are two bytes each.
+        assert_eq!(wrap("α β γ", 3), ["α β", "γ"]);
         assert_eq!(wrap("a averyverylongword b", 5), ["a", "averyverylongword", "b"]);
         assert!(wrap("", 10).is_empty());
     }

@@ -225,20 +225,27 @@ pub fn write_report(root: &Path, plan: &Plan) -> Result<PathBuf, ReportError> {
         .or(car.first())
         .and_then(|o| o.manifest["crate_version"].as_str().map(str::to_string))
         .unwrap_or_else(|| "?".into());
-    let resumed = if plan.resumed.is_empty() {
-        String::new()
+    let time = if plan.invocations > 1 {
+        format!(
+            "in {:.0} s of wall time over {} invocations (the last {:.0} s, which read {} of the {} variants back \
+             from the earlier ones)",
+            plan.total_wall_seconds,
+            plan.invocations,
+            plan.wall_seconds,
+            plan.resumed.len(),
+            plan.variants.len()
+        )
     } else {
-        format!(" ({} of {} variants read back from an earlier run)", plan.resumed.len(), plan.variants.len())
+        format!("in {:.0} s", plan.wall_seconds)
     };
     let _ = writeln!(
         md,
-        "Made by `{}` (rec-lambda {version}, {} profile) in {:.0} s on {} threads{resumed}. Each variant changes \
-         one open choice of docs/MODEL.md (marked *ours* there) and reruns the shipped experiment file of each figure \
-         it applies to, with the same fixed-parameter sweeps, through the same config reader and the same claim \
-         checkers as `rec-lambda reproduce` (the tests of docs/fig2-report.md and docs/fig3-report.md). {}\n",
+        "Made by `{}` (rec-lambda {version}, {} profile) {time} on {} threads. Each variant changes one open choice \
+         of docs/MODEL.md (marked *ours* there, or read two ways) and reruns the shipped experiment file of each \
+         figure it applies to, through the same config reader and the same claim checkers as `rec-lambda \
+         reproduce` (the tests of docs/fig2-report.md and docs/fig3-report.md). {}\n",
         plan.command,
         plan.profile.name(),
-        plan.wall_seconds,
         plan.threads,
         profile_note(plan.profile),
     );
@@ -292,11 +299,12 @@ fn profile_note(profile: Profile) -> &'static str {
              nothing about the paper."
         }
         Profile::Full => {
-            "The full profile runs the shipped experiment files as they are (λ grids, run lengths, fixed grids) \
-             with fewer runs per cell, so that the thirty-odd experiments fit in minutes on 2 cores: 500 runs per \
-             robot cell (the figure: 1000) and 50 per two-goal-car cell (the figure: 200). A run is the same run \
-             in a larger experiment, so the baseline's runs are the first of docs/fig2-report.md's and \
-             docs/fig3-report.md's; fewer runs leave more verdicts *not resolved*."
+            "The full profile runs the shipped experiment files with their run lengths and fixed grids, trimmed to \
+             fit some forty experiments on 2 shared cores: 500 runs per robot cell (Figure 2: 1000; a run is the \
+             same run in a larger experiment, so these are the first 500 of docs/fig2-report.md's) and 30 per \
+             two-goal-car cell on the λ grid 0, 0.2, 0.4, 0.5, 0.6, 0.8, 1 (Figure 3: 200 runs, λ = 0, 0.1, …, 1); \
+             the car's fixed-parameter sweeps (50 runs) for the baseline only. Fewer runs leave more verdicts *not \
+             resolved* than the figures' reports."
         }
     }
 }
@@ -639,6 +647,32 @@ fn write_alpha_question(md: &mut String, robot: &[Outcome<'_>], diagnosis: &[Dia
                 ends(first.lambda)?,
                 ends(last.lambda)?,
             );
+        }
+        // Curves at the smallest λ whose last bin is below their first.
+        let mut falling = Vec::new();
+        let mut below_random_at_end = true;
+        for policy in PolicyKind::ALL {
+            let lambdas = all.iter().filter(|r| r.policy == policy && r.alpha == LOW_ALPHA).map(|r| r.lambda);
+            let Some(first) = lambdas.reduce(f64::min) else { continue };
+            if let Some(((m0, _), (m1, _))) = curve_ends(&curves, policy, LOW_ALPHA, first, 2.0)?
+                && m1 < m0
+            {
+                below_random_at_end &= m1 < ROBOT_RANDOM;
+                falling.push(format!("{} at λ = {first}: {} → {}", policy.name(), sig(m0), sig(m1)));
+            }
+        }
+        if !falling.is_empty() {
+            let tail = if below_random_at_end {
+                ": these cells learn, and what they learn pays less than acting at random"
+            } else {
+                ""
+            };
+            answer.push(format!(
+                "with {steps} steps per run the learning curve at the smallest λ falls from its first bin to its last \
+                 for {} of {policies} policies ({}){tail}",
+                falling.len(),
+                falling.join(", ")
+            ));
         }
         if let Some(b) = best_here {
             answer.push(format!(
@@ -1071,6 +1105,28 @@ fn write_why_below_random(
             })
             .collect::<Vec<_>>()
             .join("; ");
+        // The fixed-parameter and random cells: whether the same state holds them.
+        let others = diagnosis
+            .iter()
+            .filter(|d| d.kind != CellKind::RecLocal && d.alpha == LOW_ALPHA)
+            .map(|d| {
+                let all = Replayed::of(&d.states);
+                let (state, top) = d.states.iter().enumerate().max_by_key(|(_, t)| t.steps).expect("states");
+                format!(
+                    "{} at λ = {}: {} per step, its most visited state {} {}",
+                    diagnosis_label(d),
+                    d.lambda,
+                    sig(all.reward / all.steps as f64),
+                    arm(state),
+                    percent(top.steps as f64 / all.steps as f64)
+                )
+            })
+            .collect::<Vec<_>>();
+        let others = if others.is_empty() {
+            String::new()
+        } else {
+            format!(" The same replay of ε-Greedy without REC, at α = 0.1: {}.", others.join("; "))
+        };
         let escaped = if high.is_empty() {
             String::new()
         } else {
@@ -1091,9 +1147,10 @@ fn write_why_below_random(
         };
         findings.push(format!(
             "The robot is stuck: in every cell one state, {}, holds {} of the steps, and there the greedy steps pay \
-             about 0 ({}): {why} (the model: {moves}). Values start at 0, so with α = 0.1 the zero-paying move \
-             keeps the best value there while the negative moves are learned slowly, and each exploratory step, a \
-             move out, costs {} on average.{escaped}",
+             about 0 ({}): {why} (the model: {moves}). Values start at 0, so the zero-paying move keeps the best \
+             value there until the values of the states beyond a costly move out have grown enough to pay for it, \
+             which takes ten times as many updates at α = 0.1 as at α = 1; meanwhile each exploratory step, a move \
+             out, costs {} on average.{escaped}{others}",
             trap_states.iter().map(|&s| arm(s)).collect::<Vec<_>>().join(" or "),
             range(low.iter().map(|f| f.top_share), percent),
             range(low.iter().map(|f| f.top_greedy), sig),
