@@ -148,7 +148,11 @@ impl Task {
             Part::LambdaFixed => (vec!["meta.lambda.control"], vec![format!("agent.lambda={}", grids.lambda)]),
             Part::AlphaRec => (
                 vec!["meta.lambda.control"],
-                vec![format!("meta.alpha.control={alone}"), format!("rec.step_size={step}"), format!("agent.alpha={step}")],
+                vec![
+                    format!("meta.alpha.control={alone}"),
+                    format!("rec.step_size={step}"),
+                    format!("agent.alpha={step}"),
+                ],
             ),
             Part::AlphaFixed => (
                 vec!["meta.lambda.control"],
