@@ -349,8 +349,8 @@ pub fn variants(profile: Profile) -> Vec<Variant> {
             "rho-undiscounted",
             "ρ without γ",
             Choice::Rho,
-            "REC-local learns from ρ = r + max Q(s′) (Eq. 11) instead of r + γ·max Q(s′) (A1:33, the default). \
-             REC-global (the car) learns from returns and has no ρ.",
+            "REC-local learns from ρ = r + max Q(s′) (Eq. 11) instead of r + γ·max Q(s′) (A1:33, the default; \
+             `rec.rho`, docs/MODEL.md §7). REC-global (the car) learns from returns and has no ρ.",
             rec(&["rec.rho=undiscounted"]),
             None,
         ),
@@ -447,8 +447,9 @@ pub fn variants(profile: Profile) -> Vec<Variant> {
             "advantage-normalized",
             "advantage normalised",
             Choice::Advantage,
-            "REC divides its advantage ρ − ρ̄ by its running standard deviation and clips it to ±3 \
-             (`rec.advantage = normalized`, ours) instead of using it raw (the default, Eq. 9-10).",
+            "REC divides its advantage ρ − ρ̄ by its running root mean square, clips it to ±3 and moves σ on a \
+             log scale (`rec.advantage = normalized`, docs/MODEL.md §7.6) instead of the raw update of Eq. 9-10 \
+             (the default).",
             rec(&["rec.advantage=normalized"]),
             rec(&["rec.advantage=normalized"]),
         ),
