@@ -20,7 +20,7 @@ enum Command {
     Run(cli::run::RunArgs),
     /// Combine the output directories of `run --shard I/N` into the single-machine result files.
     Merge(cli::merge::MergeArgs),
-    /// Run the paper's experiments (fig2, fig3 or all), draw the figures and write a claim-by-claim report; or check every claim again under changed open choices (sensitivity).
+    /// Run the paper's experiments (fig2, fig3 or all), draw the figures and write a claim-by-claim report; check every claim again under changed open choices (sensitivity); or let REC learn λ and α against fixed grids (meta).
     Reproduce(cli::reproduce::ReproduceArgs),
     /// Redraw the figures (and report) of a results directory.
     Plot(cli::reproduce::PlotArgs),

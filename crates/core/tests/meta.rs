@@ -96,7 +96,7 @@ fn each_traced_pair_learns_with_the_alpha_of_its_last_visit() {
     assert_eq!(q.learn(&tr(1, 1, 2.0, 2), 1.0, 0.25, |s, c| changes.push((s, c))), 2.0);
     close(q.value(0, 0), 2.5, "Q(0,0) with its own α 0.5");
     close(q.value(1, 1), 0.5, "Q(1,1) with α 0.25");
-    changes.sort_by(|a, b| a.0.cmp(&b.0));
+    changes.sort_by_key(|a| a.0);
     assert_eq!(changes, [(0, 0.5), (1, 0.5)], "Eq. 7 sees each pair's change");
     let alpha_of = |q: &QLambda, pair: usize| q.traces().entries().iter().find(|e| e.pair == pair).map(|e| e.alpha);
     assert_eq!((alpha_of(&q, 0), alpha_of(&q, 3)), (Some(0.5), Some(0.25)));
