@@ -28,8 +28,19 @@ use super::DriverError;
 /// ```
 #[derive(Debug)]
 pub struct DirLock {
-    _file: File,
+    file: File,
     path: PathBuf,
+}
+
+impl Drop for DirLock {
+    /// Unlocks before the file closes. Closing alone is not enough: a child
+    /// process forked by another thread between its fork and exec holds a
+    /// copy of the descriptor, and with it the lock, for a moment after this
+    /// one closes (a merge right after a run in the same process, as the
+    /// tests do, then saw the directory busy).
+    fn drop(&mut self) {
+        let _ = self.file.unlock();
+    }
 }
 
 impl DirLock {
@@ -52,7 +63,7 @@ impl DirLock {
         }
         // The pid is only for messages: failing to record it does not matter.
         let _ = file.set_len(0).and_then(|()| file.rewind()).and_then(|()| writeln!(file, "{}", std::process::id()));
-        Ok(Self { _file: file, path })
+        Ok(Self { file, path })
     }
 
     /// Takes a shared lock on `dir` if it has a lock file: fails with
@@ -67,7 +78,7 @@ impl DirLock {
             Err(source) => return Err(DriverError::Lock { path, source }),
         };
         match file.try_lock_shared() {
-            Ok(()) => Ok(Some(Self { _file: file, path })),
+            Ok(()) => Ok(Some(Self { file, path })),
             Err(TryLockError::WouldBlock) => Err(DriverError::InputBusy { dir: dir.into(), pid: holder(&path) }),
             Err(TryLockError::Error(source)) => Err(DriverError::Lock { path, source }),
         }
