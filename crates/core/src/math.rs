@@ -61,7 +61,11 @@
 //!   above (ours: on the 0.07% where glibc's own two builds disagree), and is
 //!   twice as slow: 10.8 ns a call against 5.4 ns for ours and 4.9 ns for
 //!   glibc's FMA build (criterion, scrambled arguments in [-50, 0], one
-//!   core). `exp` is the hot path of Softmax, Max-Boltzmann and VDBE-Softmax;
+//!   core). `exp` is the hot path of Softmax, Max-Boltzmann and VDBE-Softmax,
+//!   and even ours, without FMA, costs the robot's steps against glibc's FMA
+//!   build: Softmax 11.1 -> 10.2 M steps/s, VDBE-Softmax 9.3 -> 8.1 M
+//!   (criterion, `agent_steps`, REC-local, λ = 0.9, idle core; callgrind
+//!   counts 6% and 4% fewer instructions a step, glibc's being a call);
 //! * its `cos` (FreeBSD's `k_cos`) is faster than ours (7.8 ns against
 //!   29.8 ns; glibc's 8.4 ns) but misrounds 2.9% of the car's arguments. Ours is
 //!   correctly rounded, so its bits are the one right answer: any other
