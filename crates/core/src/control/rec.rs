@@ -97,6 +97,33 @@ impl ExplorationControl for RecLocal {
     }
 }
 
+/// The [`ExplorationControl`] methods of the controls with one stateless
+/// Gaussian (`learner`) on `scale` within `bounds`: REC-global and
+/// REC-segment.
+macro_rules! one_gaussian_methods {
+    () => {
+        fn value_range(&self) -> (f64, f64) {
+            value_range(self.scale, &self.bounds)
+        }
+
+        fn scale(&self) -> Option<ParameterScale> {
+            Some(self.scale)
+        }
+
+        fn global_mean(&self) -> Option<f64> {
+            Some(self.learner.mu())
+        }
+
+        fn gaussian(&self, _state: usize) -> Option<&GaussianReinforce> {
+            Some(&self.learner)
+        }
+
+        fn is_finite(&self) -> bool {
+            self.learner.is_finite()
+        }
+    };
+}
+
 /// Global REC (Eq. 13): one stateless Gaussian, as the tasks here have a
 /// single start state. θ is drawn at the start of an episode, held for all of
 /// it, and reinforced with the episode's undiscounted return.
@@ -156,25 +183,7 @@ impl ExplorationControl for RecGlobal {
         self.learner.update(self.theta, episode_return);
     }
 
-    fn value_range(&self) -> (f64, f64) {
-        value_range(self.scale, &self.bounds)
-    }
-
-    fn scale(&self) -> Option<ParameterScale> {
-        Some(self.scale)
-    }
-
-    fn global_mean(&self) -> Option<f64> {
-        Some(self.learner.mu())
-    }
-
-    fn gaussian(&self, _state: usize) -> Option<&GaussianReinforce> {
-        Some(&self.learner)
-    }
-
-    fn is_finite(&self) -> bool {
-        self.learner.is_finite()
-    }
+    one_gaussian_methods!();
 }
 
 /// Segment REC (ours, docs/MODEL.md §7): one stateless Gaussian, like
@@ -266,25 +275,7 @@ impl ExplorationControl for RecSegment {
         true
     }
 
-    fn value_range(&self) -> (f64, f64) {
-        value_range(self.scale, &self.bounds)
-    }
-
-    fn scale(&self) -> Option<ParameterScale> {
-        Some(self.scale)
-    }
-
-    fn global_mean(&self) -> Option<f64> {
-        Some(self.learner.mu())
-    }
-
-    fn gaussian(&self, _state: usize) -> Option<&GaussianReinforce> {
-        Some(&self.learner)
-    }
-
-    fn is_finite(&self) -> bool {
-        self.learner.is_finite()
-    }
+    one_gaussian_methods!();
 }
 
 /// The values REC can give: its θ bounds through its scale (θ ↦ θ or
