@@ -306,7 +306,8 @@ impl Agent {
 #[pymethods]
 impl Agent {
     /// Agent(n_states, n_actions, *, alpha, gamma, lambda_, policy="egreedy", control="fixed", value=None,
-    /// boltzmann_temperature=None, trace_threshold=None, zero_other_traces=None, q_init=None, rec=None, seed=0)
+    /// boltzmann_temperature=None, trace_threshold=None, zero_other_traces=None, q_init=None, rec=None, meta=None,
+    /// seed=0)
     ///
     /// A Q(λ) agent for `n_states` × `n_actions`. Settings are the experiment
     /// file's `[agent]`, `[exploration]` and `[rec]` keys and are checked as
@@ -314,11 +315,14 @@ impl Agent {
     /// `lambda_` ∈ [0, 1] (fixed values); `policy` one of `egreedy`, `softmax`,
     /// `mbe`, `vdbe-softmax`; `control` one of `fixed` (then `value`: ε ∈ [0, 1]
     /// or τ, φ > 0), `rec-local`, `rec-global`; `rec` a dict of REC settings
-    /// (`{"sigma_init": 0.3, "softmax": {"theta_max": 2}}`). Every random draw
-    /// comes from one xoshiro256++ generator seeded from `seed`.
+    /// (`{"sigma_init": 0.3, "softmax": {"theta_max": 2}}`); `meta` a dict of
+    /// the learned λ and α slots, the file's `[meta.lambda]` and `[meta.alpha]`
+    /// (`{"lambda": {"control": "rec-segment"}, "alpha": {"control": "rec-local"}}`;
+    /// docs/MODEL.md §7). Every random draw comes from one xoshiro256++
+    /// generator seeded from `seed`.
     #[new]
     #[pyo3(signature = (n_states, n_actions, *, alpha, gamma, lambda_, policy=None, control=None,
-        value=None, boltzmann_temperature=None, trace_threshold=None, zero_other_traces=None, q_init=None, rec=None, seed=None))]
+        value=None, boltzmann_temperature=None, trace_threshold=None, zero_other_traces=None, q_init=None, rec=None, meta=None, seed=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         n_states: &Bound<'_, PyAny>,
@@ -334,6 +338,7 @@ impl Agent {
         zero_other_traces: Option<&Bound<'_, PyAny>>,
         q_init: Option<&Bound<'_, PyAny>>,
         rec: Option<&Bound<'_, PyAny>>,
+        meta: Option<&Bound<'_, PyAny>>,
         seed: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let py = n_states.py();
@@ -374,9 +379,17 @@ impl Agent {
             }
             insert(&mut table, path, v);
         }
-        if let Some(rec) = rec {
-            let dict = rec.cast::<PyDict>().map_err(|_| PyTypeError::new_err("rec must be a dict of REC settings"))?;
-            table.insert("rec".into(), toml::Value::Table(to_table("rec", dict)?));
+        for (section, obj, what) in [
+            ("rec", rec, "rec must be a dict of REC settings"),
+            (
+                "meta",
+                meta,
+                "meta must be a dict of the λ and α slots: {\"lambda\": {\"control\": ...}, \"alpha\": {...}}",
+            ),
+        ] {
+            let Some(obj) = obj else { continue };
+            let dict = obj.cast::<PyDict>().map_err(|_| PyTypeError::new_err(what))?;
+            table.insert(section.into(), toml::Value::Table(to_table(section, dict)?));
         }
         let spec = learner_spec(table)?;
         let inner = build(&spec, states as usize, actions as usize).map_err(|e| convert::value_error(&e))?;

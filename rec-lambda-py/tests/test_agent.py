@@ -227,3 +227,28 @@ def test_taxi_task_learns_in_rust():
     # a learned policy delivers the passenger (+20) within the step limit.
     assert returns[:50].mean() < -200
     assert returns[-100:].mean() > 0
+
+
+@pytest.mark.parametrize("lam,alp", [("rec-segment", "fixed"), ("rec-local", "rec-global"), ("fixed", "rec-segment")])
+def test_learned_lambda_and_alpha_slots_train_as_the_per_step_loop(lam, alp):
+    meta = {"lambda": {"control": lam}, "alpha": {"control": alp}}
+    fast_task, slow_task = Task("two-goal-mountain-car", bins=[10, 10]), Task("two-goal-mountain-car", bins=[10, 10])
+    fast = make("egreedy", "rec-global", fast_task.n_states, fast_task.n_actions, meta=meta)
+    slow = make("egreedy", "rec-global", slow_task.n_states, slow_task.n_actions, meta=meta)
+    returns = fast.train(fast_task, episodes=4)
+    assert np.array_equal(per_step_episodes(slow, slow_task, 4), returns)
+    assert np.array_equal(fast.q, slow.q)
+    # A learned slot changes the run: not the fixed agent's values.
+    fixed = make("egreedy", "rec-global", fast_task.n_states, fast_task.n_actions)
+    fixed.train(Task("two-goal-mountain-car", bins=[10, 10]), episodes=4)
+    assert not np.array_equal(fixed.q, fast.q)
+
+
+def test_bad_meta_slots_raise_the_cli_messages():
+    with pytest.raises(ValueError, match="meta.lambda.control"):
+        Agent(4, 2, alpha=0.5, gamma=1.0, lambda_=0.5, value=0.1, meta={"lambda": {"control": "sometimes"}})
+    with pytest.raises(ValueError, match="meta.alpha.theta_max"):
+        meta = {"alpha": {"control": "rec-local", "theta_max": 0.5}}
+        Agent(4, 2, alpha=0.5, gamma=1.0, lambda_=0.5, value=0.1, meta=meta)
+    with pytest.raises(TypeError, match="meta must be a dict"):
+        Agent(4, 2, alpha=0.5, gamma=1.0, lambda_=0.5, meta="rec-local")

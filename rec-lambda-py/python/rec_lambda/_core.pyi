@@ -30,6 +30,7 @@ class Agent:
         zero_other_traces: Optional[bool] = None,
         q_init: Optional[float] = None,
         rec: Optional[Mapping[str, Any]] = None,
+        meta: Optional[Mapping[str, Mapping[str, Any]]] = None,
         seed: int = 0,
     ) -> None: ...
     def act(self, state: int) -> int:
