@@ -97,29 +97,59 @@ impl ExplorationControl for RecLocal {
     }
 }
 
-/// The [`ExplorationControl`] methods of the controls with one stateless
-/// Gaussian (`learner`) on `scale` within `bounds`: REC-global and
-/// REC-segment.
-macro_rules! one_gaussian_methods {
+/// One stateless Gaussian and the θ drawn from it, held until the next
+/// draw: the common part of REC-global (held for an episode) and REC-segment
+/// (held for a segment).
+#[derive(Debug, Clone)]
+struct HeldGaussian {
+    learner: GaussianReinforce,
+    scale: ParameterScale,
+    bounds: RecBounds,
+    theta: f64,
+    /// `scale.value(theta)`, what the policy gets.
+    value: f64,
+}
+
+impl HeldGaussian {
+    fn new(scale: ParameterScale, params: RecParams) -> Self {
+        let theta = params.mu_init;
+        Self { learner: params.learner(), scale, bounds: params.bounds, theta, value: scale.value(theta) }
+    }
+
+    /// Eq. 8: a new θ, held from now on.
+    fn draw<R: Rng + ?Sized>(&mut self, rng: &mut R) {
+        self.theta = self.learner.draw(rng);
+        self.value = self.scale.value(self.theta);
+    }
+
+    /// Reinforces the held θ with `rho`.
+    fn reinforce(&mut self, rho: f64) {
+        self.learner.update(self.theta, rho);
+    }
+}
+
+/// The [`ExplorationControl`] methods that only read the [`HeldGaussian`]
+/// in field `held`: REC-global's and REC-segment's.
+macro_rules! held_gaussian_methods {
     () => {
         fn value_range(&self) -> (f64, f64) {
-            value_range(self.scale, &self.bounds)
+            value_range(self.held.scale, &self.held.bounds)
         }
 
         fn scale(&self) -> Option<ParameterScale> {
-            Some(self.scale)
+            Some(self.held.scale)
         }
 
         fn global_mean(&self) -> Option<f64> {
-            Some(self.learner.mu())
+            Some(self.held.learner.mu())
         }
 
         fn gaussian(&self, _state: usize) -> Option<&GaussianReinforce> {
-            Some(&self.learner)
+            Some(&self.held.learner)
         }
 
         fn is_finite(&self) -> bool {
-            self.learner.is_finite()
+            self.held.learner.is_finite()
         }
     };
 }
@@ -139,51 +169,40 @@ macro_rules! one_gaussian_methods {
 /// ```
 #[derive(Debug, Clone)]
 pub struct RecGlobal {
-    learner: GaussianReinforce,
-    scale: ParameterScale,
-    bounds: RecBounds,
-    theta: f64,
-    value: f64,
+    held: HeldGaussian,
 }
 
 impl RecGlobal {
     /// A learner starting from `params`.
     pub fn new(scale: ParameterScale, params: RecParams) -> Self {
-        Self {
-            learner: params.learner(),
-            scale,
-            bounds: params.bounds,
-            theta: params.mu_init,
-            value: scale.value(params.mu_init),
-        }
+        Self { held: HeldGaussian::new(scale, params) }
     }
 
     /// The Gaussian.
     pub fn learner(&self) -> &GaussianReinforce {
-        &self.learner
+        &self.held.learner
     }
 
     /// The θ of the current episode.
     pub fn theta(&self) -> f64 {
-        self.theta
+        self.held.theta
     }
 }
 
 impl ExplorationControl for RecGlobal {
     fn begin_episode<R: Rng + ?Sized>(&mut self, rng: &mut R) {
-        self.theta = self.learner.draw(rng);
-        self.value = self.scale.value(self.theta);
+        self.held.draw(rng);
     }
 
     fn parameter<R: Rng + ?Sized>(&mut self, _state: usize, _rng: &mut R) -> f64 {
-        self.value
+        self.held.value
     }
 
     fn end_episode(&mut self, episode_return: f64) {
-        self.learner.update(self.theta, episode_return);
+        self.held.reinforce(episode_return);
     }
 
-    one_gaussian_methods!();
+    held_gaussian_methods!();
 }
 
 /// Segment REC (ours, docs/MODEL.md §7): one stateless Gaussian, like
@@ -210,52 +229,38 @@ impl ExplorationControl for RecGlobal {
 /// ```
 #[derive(Debug, Clone)]
 pub struct RecSegment {
-    learner: GaussianReinforce,
-    scale: ParameterScale,
-    bounds: RecBounds,
+    held: HeldGaussian,
     segment_steps: NonZeroU64,
     /// Steps of the current segment still to come; 0 before its first draw.
     left: u64,
     reward_sum: f64,
-    theta: f64,
-    value: f64,
 }
 
 impl RecSegment {
     /// A learner starting from `params`, with segments of `segment_steps`.
     pub fn new(scale: ParameterScale, params: RecParams, segment_steps: NonZeroU64) -> Self {
-        Self {
-            learner: params.learner(),
-            scale,
-            bounds: params.bounds,
-            segment_steps,
-            left: 0,
-            reward_sum: 0.0,
-            theta: params.mu_init,
-            value: scale.value(params.mu_init),
-        }
+        Self { held: HeldGaussian::new(scale, params), segment_steps, left: 0, reward_sum: 0.0 }
     }
 
     /// The Gaussian.
     pub fn learner(&self) -> &GaussianReinforce {
-        &self.learner
+        &self.held.learner
     }
 
     /// The θ of the current segment.
     pub fn theta(&self) -> f64 {
-        self.theta
+        self.held.theta
     }
 }
 
 impl ExplorationControl for RecSegment {
     fn parameter<R: Rng + ?Sized>(&mut self, _state: usize, rng: &mut R) -> f64 {
         if self.left == 0 {
-            self.theta = self.learner.draw(rng);
-            self.value = self.scale.value(self.theta);
+            self.held.draw(rng);
             self.left = self.segment_steps.get();
             self.reward_sum = 0.0;
         }
-        self.value
+        self.held.value
     }
 
     fn observe_step(&mut self, _state: usize, feedback: &StepFeedback) {
@@ -267,7 +272,7 @@ impl ExplorationControl for RecSegment {
         self.left -= 1;
         if self.left == 0 {
             let steps = self.segment_steps.get();
-            self.learner.update(self.theta, self.reward_sum / steps as f64);
+            self.held.reinforce(self.reward_sum / steps as f64);
         }
     }
 
@@ -275,7 +280,7 @@ impl ExplorationControl for RecSegment {
         true
     }
 
-    one_gaussian_methods!();
+    held_gaussian_methods!();
 }
 
 /// The values REC can give: its θ bounds through its scale (θ ↦ θ or
