@@ -89,24 +89,29 @@ pub trait ExplorationControl {
         false
     }
 
-    /// The learned mean μ(s) of `state`'s parameter distribution, in θ
-    /// space, for controls that learn one per state.
-    fn learned_mean(&self, _state: usize) -> Option<f64> {
+    /// The Gaussian that `state`'s parameter is drawn from (the one
+    /// Gaussian of REC-global and REC-segment, whatever the state); `None`
+    /// for a fixed control or a state outside the control's table. For
+    /// inspection (outputs, Python's `Agent.mu`), not for the step loop.
+    fn gaussian(&self, _state: usize) -> Option<&GaussianReinforce> {
         None
+    }
+
+    /// The learned mean μ(s) of `state`'s own Gaussian, in θ space, for
+    /// controls that learn one per state (those with a
+    /// [`num_states`](Self::num_states)).
+    fn learned_mean(&self, state: usize) -> Option<f64> {
+        self.num_states()?;
+        self.gaussian(state).map(GaussianReinforce::mu)
     }
 
     /// The learned mean μ of the one Gaussian, in θ space, for controls that
     /// learn a single one (REC-global, REC-segment).
     fn global_mean(&self) -> Option<f64> {
-        None
-    }
-
-    /// The Gaussian that `state`'s parameter is drawn from (the one
-    /// Gaussian of REC-global and REC-segment, whatever the state); `None`
-    /// for a fixed control or a state outside the control's table. For
-    /// inspection (Python's `Agent.mu`, `Agent.sigma`), not for the step loop.
-    fn gaussian(&self, _state: usize) -> Option<&GaussianReinforce> {
-        None
+        if self.num_states().is_some() {
+            return None;
+        }
+        self.gaussian(0).map(GaussianReinforce::mu)
     }
 
     /// Whether every number the control has learned is finite.

@@ -88,10 +88,6 @@ impl ExplorationControl for RecLocal {
         self.learners.get(state)
     }
 
-    fn learned_mean(&self, state: usize) -> Option<f64> {
-        Some(self.learners[state].mu())
-    }
-
     fn is_finite(&self) -> bool {
         self.learners.iter().all(GaussianReinforce::is_finite)
     }
@@ -129,7 +125,8 @@ impl HeldGaussian {
 }
 
 /// The [`ExplorationControl`] methods that only read the [`HeldGaussian`]
-/// in field `held`: REC-global's and REC-segment's.
+/// in field `held`: REC-global's and REC-segment's (their `global_mean` is
+/// the trait's, from `gaussian`).
 macro_rules! held_gaussian_methods {
     () => {
         fn value_range(&self) -> (f64, f64) {
@@ -138,10 +135,6 @@ macro_rules! held_gaussian_methods {
 
         fn scale(&self) -> Option<ParameterScale> {
             Some(self.held.scale)
-        }
-
-        fn global_mean(&self) -> Option<f64> {
-            Some(self.held.learner.mu())
         }
 
         fn gaussian(&self, _state: usize) -> Option<&GaussianReinforce> {

@@ -84,14 +84,6 @@ impl ExplorationControl for SlotControl {
         each!(self, c => c.wants_step_feedback())
     }
 
-    fn learned_mean(&self, state: usize) -> Option<f64> {
-        each!(self, c => c.learned_mean(state))
-    }
-
-    fn global_mean(&self) -> Option<f64> {
-        each!(self, c => c.global_mean())
-    }
-
     fn gaussian(&self, state: usize) -> Option<&GaussianReinforce> {
         each!(self, c => c.gaussian(state))
     }
