@@ -183,6 +183,18 @@ fn choice<K>(
     crate::settings::choice(lookup, setting, from_name)?.ok_or(SettingError::Missing(setting))
 }
 
+/// The controls a continuing task allows, as a message lists them:
+/// `"fixed", "rec-local" or "rec-segment"`.
+fn continuing_controls() -> String {
+    let names: Vec<String> =
+        ControlKind::ALL.iter().filter(|k| !k.decl().needs_episodes).map(|k| format!("{:?}", k.decl().name)).collect();
+    match names.split_last() {
+        Some((last, [])) => last.clone(),
+        Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+        None => String::new(),
+    }
+}
+
 impl CellSpec {
     /// Builds a cell on `environment` from its other settings (defaults for
     /// those unset), validated: the policy, the control, the agent, the
@@ -232,8 +244,8 @@ impl CellSpec {
                     setting,
                     value: format!("{:?}", kind.decl().name),
                     allowed: format!(
-                        "\"fixed\", \"rec-local\" or \"rec-segment\" for {}: {} learns from episode returns, \
-                         and a continuing task has one endless episode",
+                        "{} for {}: {} learns from episode returns, and a continuing task has one endless episode",
+                        continuing_controls(),
                         decl.name,
                         kind.decl().name
                     ),
