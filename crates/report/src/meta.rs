@@ -13,11 +13,12 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use rec_lambda::experiment::{MetaParam, StateMetric};
 use rec_lambda_sweep::schema::{Notation, significant};
 
 use crate::claims::{Point, Z_CRITICAL, compare};
 use crate::plot::{Band, HeatMapLabels, LineFigure, PlotError, heatmap};
-use crate::results::{ResultsError, ResultsTable};
+use crate::results::{ResultsError, ResultsTable, same_value};
 
 /// One experiment of a task's meta reproduction, run into `<task>/<name>`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -325,15 +326,7 @@ pub fn scale_goal(scores: &[Point]) -> (GoalVerdict, f64) {
 
 /// The single row of `table` where every (column, value) matches.
 fn row_where(table: &ResultsTable, conditions: &[(&str, &str)]) -> Result<Point, MetaError> {
-    let mut t = table.clone();
-    for (column, value) in conditions {
-        t = t.filter(column, value)?;
-    }
-    if t.is_empty() {
-        let what = conditions.iter().map(|(c, v)| format!("{c} = {v}")).collect::<Vec<_>>().join(", ");
-        return Err(MetaError::NoRows { path: table.path().into(), what });
-    }
-    point(&t, 0)
+    point(&matching(table, conditions)?, 0)
 }
 
 fn point(table: &ResultsTable, row: usize) -> Result<Point, MetaError> {
@@ -342,63 +335,69 @@ fn point(table: &ResultsTable, row: usize) -> Result<Point, MetaError> {
 
 /// The grid of `table` over `column`, for the rows matching `conditions`.
 fn grid(table: &ResultsTable, column: &str, conditions: &[(&str, &str)]) -> Result<Vec<GridValue>, MetaError> {
+    let t = matching(table, conditions)?;
+    (0..t.len()).map(|r| Ok(GridValue { value: t.text(r, column)?.to_string(), point: point(&t, r)? })).collect()
+}
+
+/// The rows of `table` where every (column, value) of `conditions` matches;
+/// an error naming them if there are none.
+fn matching(table: &ResultsTable, conditions: &[(&str, &str)]) -> Result<ResultsTable, MetaError> {
     let mut t = table.clone();
-    for (c, v) in conditions {
-        t = t.filter(c, v)?;
+    for (column, value) in conditions {
+        t = t.filter(column, value)?;
     }
-    let grid = (0..t.len())
-        .map(|r| Ok(GridValue { value: t.text(r, column)?.to_string(), point: point(&t, r)? }))
-        .collect::<Result<Vec<_>, MetaError>>()?;
-    if grid.is_empty() {
+    if t.is_empty() {
         let what = conditions.iter().map(|(c, v)| format!("{c} = {v}")).collect::<Vec<_>>().join(", ");
         return Err(MetaError::NoRows { path: table.path().into(), what });
     }
-    Ok(grid)
+    Ok(t)
 }
 
-/// A learned parameter of the comparisons.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Learned {
-    Lambda,
-    Alpha,
+/// What the report reads of a learnable parameter's results, beyond its
+/// declaration (name, symbol).
+trait Compared {
+    /// Its REC part and its fixed-grid part.
+    fn parts(self) -> (Part, Part);
+    /// The summary column of the fixed grid, and of the slot's control.
+    fn columns(self) -> (&'static str, &'static str);
+    /// Its symbol, λ or α.
+    fn symbol(self) -> &'static str;
+    /// The column of the slot's mean (curves and states).
+    fn mu_column(self) -> &'static str;
 }
 
-impl Learned {
+impl Compared for MetaParam {
     fn parts(self) -> (Part, Part) {
         match self {
-            Learned::Lambda => (Part::LambdaRec, Part::LambdaFixed),
-            Learned::Alpha => (Part::AlphaRec, Part::AlphaFixed),
+            MetaParam::Lambda => (Part::LambdaRec, Part::LambdaFixed),
+            MetaParam::Alpha => (Part::AlphaRec, Part::AlphaFixed),
         }
     }
-    /// The summary column of the fixed grid, and of the slot's control.
     fn columns(self) -> (&'static str, &'static str) {
-        match self {
-            Learned::Lambda => ("lambda", "lambda_control"),
-            Learned::Alpha => ("alpha", "alpha_control"),
-        }
+        let control = match self {
+            MetaParam::Lambda => "lambda_control",
+            MetaParam::Alpha => "alpha_control",
+        };
+        (self.decl().name, control)
     }
     fn symbol(self) -> &'static str {
-        match self {
-            Learned::Lambda => "λ",
-            Learned::Alpha => "α",
-        }
+        self.decl().symbol
     }
-    /// The curve column of the slot's mean.
     fn mu_column(self) -> &'static str {
         match self {
-            Learned::Lambda => "mu_lambda",
-            Learned::Alpha => "mu_alpha",
+            MetaParam::Lambda => StateMetric::MuLambda.name(),
+            MetaParam::Alpha => StateMetric::MuAlpha.name(),
         }
     }
 }
 
 /// G1 for `learned` on one task: every (α panel for λ, advantage, variant).
-fn learned_goal(task_dir: &Path, learned: Learned) -> Result<Vec<GridComparison>, MetaError> {
+fn learned_goal(task_dir: &Path, learned: MetaParam) -> Result<Vec<GridComparison>, MetaError> {
     let (rec_part, fixed_part) = learned.parts();
     let rec = ResultsTable::summary(task_dir.join(rec_part.name()))?;
     let fixed = ResultsTable::summary(task_dir.join(fixed_part.name()))?;
     let (grid_column, control_column) = learned.columns();
-    let alphas = if learned == Learned::Lambda { rec.distinct("alpha")? } else { vec![String::new()] };
+    let alphas = if learned == MetaParam::Lambda { rec.distinct("alpha")? } else { vec![String::new()] };
     let mut out = Vec::new();
     for alpha in &alphas {
         for advantage in rec.distinct("advantage")? {
@@ -444,7 +443,7 @@ pub fn joint_reference(fixed: &ResultsTable, random_value: &str) -> Result<Joint
     let mut random = Vec::new();
     for r in 0..fixed.len() {
         let p = point(fixed, r)?;
-        if same(fixed.text(r, "value")?, random_value) {
+        if same_value(fixed.text(r, "value")?, random_value) {
             random.push(p);
         } else if best.is_none_or(|(_, m)| p.mean > m) {
             best = Some((r, p.mean));
@@ -464,10 +463,6 @@ pub fn joint_reference(fixed: &ResultsTable, random_value: &str) -> Result<Joint
         best: point(fixed, b)?,
         random: Point::average(&random),
     })
-}
-
-fn same(a: &str, b: &str) -> bool {
-    a == b || matches!((a.parse::<f64>(), b.parse::<f64>()), (Ok(x), Ok(y)) if x == y)
 }
 
 /// One joint REC cell against the joint grid.
@@ -570,16 +565,16 @@ fn num(x: f64) -> String {
 /// REC against the fixed grid over the grid's values: the fixed line and
 /// each variant's result as a flat line, with 95% bands, one panel per
 /// (α, advantage).
-fn grid_figure(dir: &Path, task: &TaskSetup, learned: Learned) -> Result<Figure, MetaError> {
+fn grid_figure(dir: &Path, task: &TaskSetup, learned: MetaParam) -> Result<Figure, MetaError> {
     let task_dir = dir.join(&task.name);
     let (rec_part, fixed_part) = learned.parts();
     let rec = ResultsTable::summary(task_dir.join(rec_part.name()))?;
     let fixed = ResultsTable::summary(task_dir.join(fixed_part.name()))?;
     let (grid_column, control_column) = learned.columns();
-    let x_name = if learned == Learned::Alpha { "log10_alpha" } else { "lambda" };
-    let x_of = |v: f64| if learned == Learned::Alpha { v.log10() } else { v };
+    let x_name = if learned == MetaParam::Alpha { "log10_alpha" } else { "lambda" };
+    let x_of = |v: f64| if learned == MetaParam::Alpha { v.log10() } else { v };
     let mut rows = vec![["panel", "series", x_name, "mean", "ci95_low", "ci95_high"].map(String::from).to_vec()];
-    let alphas = if learned == Learned::Lambda { rec.distinct("alpha")? } else { vec![String::new()] };
+    let alphas = if learned == MetaParam::Lambda { rec.distinct("alpha")? } else { vec![String::new()] };
     for alpha in &alphas {
         for advantage in rec.distinct("advantage")? {
             let panel = if alpha.is_empty() {
@@ -616,7 +611,7 @@ fn grid_figure(dir: &Path, task: &TaskSetup, learned: Learned) -> Result<Figure,
     let table = data_table(&dir.join("figures").join("data").join(format!("{stem}.csv")), &rows)?;
     let symbol = learned.symbol();
     let x_label =
-        if learned == Learned::Alpha { "log₁₀ α (fixed grid)".to_string() } else { "λ (fixed grid)".into() };
+        if learned == MetaParam::Alpha { "log₁₀ α (fixed grid)".to_string() } else { "λ (fixed grid)".into() };
     let y_label = if task.name == "crawler" { "average reward per step" } else { "return per episode" };
     LineFigure::new(x_name, "mean")
         .series("series")
@@ -638,13 +633,13 @@ fn grid_figure(dir: &Path, task: &TaskSetup, learned: Learned) -> Result<Figure,
 }
 
 /// μ of the global and segment slots over time.
-fn mu_figure(dir: &Path, task: &TaskSetup, learned: Learned) -> Result<Option<Figure>, MetaError> {
+fn mu_figure(dir: &Path, task: &TaskSetup, learned: MetaParam) -> Result<Option<Figure>, MetaError> {
     let task_dir = dir.join(&task.name);
     let curves = ResultsTable::curves(task_dir.join(learned.parts().0.name()))?;
     let mu = learned.mu_column();
     let sem = format!("{mu}_sem");
     let (_, control_column) = learned.columns();
-    let has_alpha = learned == Learned::Lambda && curves.distinct("alpha")?.len() > 1;
+    let has_alpha = learned == MetaParam::Lambda && curves.distinct("alpha")?.len() > 1;
     let mut rows = vec![["panel", "series", "end", "mu", "mu_low", "mu_high"].map(String::from).to_vec()];
     for r in 0..curves.len() {
         let value = curves.text(r, mu)?;
@@ -674,8 +669,8 @@ fn mu_figure(dir: &Path, task: &TaskSetup, learned: Learned) -> Result<Option<Fi
     let table = data_table(&dir.join("figures").join("data").join(format!("{stem}.csv")), &rows)?;
     let symbol = learned.symbol();
     let (y_label, what) = match learned {
-        Learned::Lambda => ("μ_λ (λ)".to_string(), "μ_λ"),
-        Learned::Alpha => ("μ_α (ln α)".to_string(), "μ_α"),
+        MetaParam::Lambda => ("μ_λ (λ)".to_string(), "μ_λ"),
+        MetaParam::Alpha => ("μ_α (ln α)".to_string(), "μ_α"),
     };
     let x_label = if task.name == "crawler" { "step" } else { "episode" };
     LineFigure::new("end", "mu")
@@ -698,14 +693,14 @@ fn mu_figure(dir: &Path, task: &TaskSetup, learned: Learned) -> Result<Option<Fi
 fn heat_maps(dir: &Path, task: &TaskSetup) -> Result<Vec<Figure>, MetaError> {
     let task_dir = dir.join(&task.name);
     let mut figures = Vec::new();
-    for learned in [Learned::Lambda, Learned::Alpha] {
+    for learned in [MetaParam::Lambda, MetaParam::Alpha] {
         let states = ResultsTable::read(task_dir.join(learned.parts().0.name()).join("states.csv"))?;
         let (_, control_column) = learned.columns();
         let mut local = states.filter(control_column, "rec-local")?;
         if local.is_empty() {
             continue;
         }
-        if learned == Learned::Lambda {
+        if learned == MetaParam::Lambda {
             let alphas = local.distinct("alpha")?;
             local = local.filter("alpha", alphas.last().expect("non-empty"))?;
         }
@@ -716,15 +711,15 @@ fn heat_maps(dir: &Path, task: &TaskSetup) -> Result<Vec<Figure>, MetaError> {
                 let s: usize = here.number(r, "state")? as usize;
                 let m = here.number(r, learned.mu_column())?;
                 if s < values.len() {
-                    values[s] = if learned == Learned::Alpha { m.exp() } else { m };
+                    values[s] = if learned == MetaParam::Alpha { m.exp() } else { m };
                 }
             }
             let (name, value) = match learned {
-                Learned::Lambda => ("lambda", "μ_λ(s)"),
-                Learned::Alpha => ("alpha", "e^μ_α(s)"),
+                MetaParam::Lambda => ("lambda", "μ_λ(s)"),
+                MetaParam::Alpha => ("alpha", "e^μ_α(s)"),
             };
             let alpha_note =
-                if learned == Learned::Lambda { format!(", α = {}", here.text(0, "alpha")?) } else { String::new() };
+                if learned == MetaParam::Lambda { format!(", α = {}", here.text(0, "alpha")?) } else { String::new() };
             let labels = HeatMapLabels {
                 title: format!("Robot: learned {} per state (rec-local, {advantage}{alpha_note})", learned.symbol()),
                 value: value.into(),
@@ -759,16 +754,16 @@ fn task_results(dir: &Path, task: &TaskSetup) -> Result<TaskResults, MetaError> 
     let task_dir = dir.join(&task.name);
     let fixed = ResultsTable::summary(task_dir.join(Part::JointFixed.name()))?;
     let reference = joint_reference(&fixed, &task.random_value)?;
-    let mut figures = vec![grid_figure(dir, task, Learned::Lambda)?, grid_figure(dir, task, Learned::Alpha)?];
-    for learned in [Learned::Lambda, Learned::Alpha] {
+    let mut figures = vec![grid_figure(dir, task, MetaParam::Lambda)?, grid_figure(dir, task, MetaParam::Alpha)?];
+    for learned in [MetaParam::Lambda, MetaParam::Alpha] {
         figures.extend(mu_figure(dir, task, learned)?);
     }
     if task.name == "crawler" {
         figures.extend(heat_maps(dir, task)?);
     }
     Ok(TaskResults {
-        lambda: learned_goal(&task_dir, Learned::Lambda)?,
-        alpha: learned_goal(&task_dir, Learned::Alpha)?,
+        lambda: learned_goal(&task_dir, MetaParam::Lambda)?,
+        alpha: learned_goal(&task_dir, MetaParam::Alpha)?,
         joint: joint_goals(&task_dir, &reference)?,
         scale: scale_checks(&task_dir, task, &reference)?,
         reference,

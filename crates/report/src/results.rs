@@ -354,7 +354,8 @@ impl ResultsTable {
     }
 }
 
-/// Equal text, or both numbers and numerically equal.
-fn same_value(cell: &str, value: &str) -> bool {
+/// Equal text, or both numbers and numerically equal: how
+/// [`ResultsTable::filter`] matches a cell.
+pub(crate) fn same_value(cell: &str, value: &str) -> bool {
     cell == value || matches!((cell.trim().parse::<f64>(), value.trim().parse::<f64>()), (Ok(a), Ok(b)) if a == b)
 }
