@@ -307,16 +307,12 @@ impl ControlSpec {
         // Each read only by the controls that use it, so the reader reports
         // it unused elsewhere.
         let advantage = || -> Result<Advantage, SettingError> {
-            let Some(name) = lookup.text(&REC_ADVANTAGE) else { return Ok(Advantage::Raw) };
-            let clip = if name == Advantage::NAMES[1] {
-                lookup.number_or(&REC_ADVANTAGE_CLIP, DEFAULT_ADVANTAGE_CLIP)
-            } else {
-                DEFAULT_ADVANTAGE_CLIP
-            };
-            Advantage::from_name(&name, clip).ok_or_else(|| SettingError::Conflict {
-                setting: &REC_ADVANTAGE,
-                value: format!("{name:?}"),
-                allowed: REC_ADVANTAGE.ty.describe(),
+            let parse = |name: &str| Advantage::from_name(name, DEFAULT_ADVANTAGE_CLIP);
+            Ok(match choice(lookup, &REC_ADVANTAGE, parse)?.unwrap_or_default() {
+                Advantage::Raw => Advantage::Raw,
+                Advantage::Normalized { .. } => {
+                    Advantage::Normalized { clip: lookup.number_or(&REC_ADVANTAGE_CLIP, DEFAULT_ADVANTAGE_CLIP) }
+                }
             })
         };
         let shared = |mut rec: RecParams| -> Result<RecParams, SettingError> {
