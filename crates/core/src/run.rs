@@ -7,12 +7,13 @@
 //! nothing at run time.
 
 use std::fmt;
+use std::num::NonZeroUsize;
 
 use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::ParameterError;
-use crate::agent::{QLambda, QLambdaParams, Transition};
+use crate::agent::{QLambda, QLambdaParams, Transition, max_value};
 use crate::control::{ExplorationControl, Fixed, StepFeedback};
 use crate::env::{Environment, Step};
 use crate::policy::{ParameterScale, Policy};
@@ -407,7 +408,7 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         let states = self.agent.num_states();
         assert!(state < states, "state {state} of a learner for {states} states");
         let parameters = self.parameters(state, rng);
-        let action = self.select(state, &parameters, rng);
+        let action = self.select(state, self.agent.num_actions(), &parameters, rng);
         self.in_progress = Some((state, parameters));
         action
     }
@@ -430,11 +431,12 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         assert_eq!(transition.state, state, "the transition must start in the state act was called with");
         let states = self.agent.num_states();
         assert!(transition.next_state < states, "successor {} of a learner for {states} states", transition.next_state);
-        self.update(transition, &parameters);
+        self.update(transition, self.agent.num_actions(), &parameters);
     }
 
     /// A1:5-6 — this step's parameters: the exploration parameter (Eq. 8
     /// under REC-local), then λ, then α.
+    #[inline(always)]
     fn parameters<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> StepParameters {
         let exploration = self.control.parameter(state, rng);
         let lambda = self.lambda_control.parameter(state, rng);
@@ -442,31 +444,43 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         StepParameters { exploration, lambda, alpha }
     }
 
-    /// A1:7-11 — the policy's action in `state`.
-    fn select<R: Rng + ?Sized>(&mut self, state: usize, parameters: &StepParameters, rng: &mut R) -> usize {
-        self.policy.select(self.agent.values(state), state, parameters.exploration, rng)
+    /// A1:7-11 — the policy's action in `state`, from a row of `actions`
+    /// values (the agent's number of actions; see [`step`](Self::step)).
+    #[inline(always)]
+    fn select<R: Rng + ?Sized>(
+        &mut self,
+        state: usize,
+        actions: usize,
+        parameters: &StepParameters,
+        rng: &mut R,
+    ) -> usize {
+        self.policy.select(self.agent.row(state, actions), state, parameters.exploration, rng)
     }
 
-    /// A1:14-36 for `t` with this step's `parameters`.
+    /// A1:14-36 for `t` with this step's `parameters`, on rows of `actions`
+    /// values (the agent's number of actions).
     ///
     /// Always inlined, and with it [`QLambda::learn`] and the trace list's
     /// pass: the step loop then compiles as one function, as it did before
     /// `step` was split into act and learn (out of line it costs about 4%
     /// more instructions per step).
     #[inline(always)]
-    fn update(&mut self, t: &Transition, parameters: &StepParameters) {
+    fn update(&mut self, t: &Transition, actions: usize, parameters: &StepParameters) {
         // A1:14-31 — Q(λ) update with the step's λ and α; VDBE adapts ε(s_e)
         // from each change with the step's φ (Eq. 7).
         let StepParameters { exploration, lambda, alpha } = *parameters;
         let policy = &mut self.policy;
-        self.agent.learn(t, lambda, alpha, |s_e, change| policy.observe_value_change(s_e, change, exploration));
+        let width = NonZeroUsize::new(actions).expect("a learner has at least one action");
+        self.agent.learn_in_rows(t, width, lambda, alpha, |s_e, change| {
+            policy.observe_value_change(s_e, change, exploration)
+        });
         // A1:32-36 — local REC, with ρ from the updated values (and
         // REC-segment, with the reward).
         if self.control.wants_step_feedback()
             || self.lambda_control.wants_step_feedback()
             || self.alpha_control.wants_step_feedback()
         {
-            let next_value = (!t.terminal).then(|| self.agent.max_value(t.next_state));
+            let next_value = (!t.terminal).then(|| max_value(self.agent.row(t.next_state, actions)));
             let feedback = StepFeedback { reward: t.reward, next_value, gamma: self.agent.params().gamma };
             self.control.observe_step(t.state, &feedback);
             self.lambda_control.observe_step(t.state, &feedback);
@@ -476,16 +490,23 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
 
     /// One pass through Algorithm 1's loop body (lines 5-36) from `state`:
     /// act, the environment's step, learn.
+    ///
+    /// The rows of Q have the width `env.num_actions()` here, not the
+    /// agent's stored count (the run loops checked that they agree): for a
+    /// task whose action set is fixed that is a constant, so this loop is
+    /// compiled for it, every scan over a row unrolled and without bounds
+    /// checks. Tasks whose action count is a setting keep the general loop.
     fn step<E: Environment, R: Rng + ?Sized>(&mut self, env: &mut E, state: usize, rng: &mut R) -> Step {
+        let actions = env.num_actions();
         // A1:5-11
         let parameters = self.parameters(state, rng);
-        let action = self.select(state, &parameters, rng);
+        let action = self.select(state, actions, &parameters, rng);
         // A1:12-13
         let step = env.step(action, rng);
         // A1:14-36
         let transition =
             Transition { state, action, reward: step.reward, next_state: step.state, terminal: step.terminal };
-        self.update(&transition, &parameters);
+        self.update(&transition, actions, &parameters);
         step
     }
 

@@ -259,9 +259,7 @@ impl<T: ExplorationControl> ExplorationControl for Logged<T> {
 }
 
 impl<T: Policy> Policy for Logged<T> {
-    fn scale(&self) -> ParameterScale {
-        self.inner.scale()
-    }
+    type Scale = T::Scale;
     fn num_actions(&self) -> usize {
         self.inner.num_actions()
     }

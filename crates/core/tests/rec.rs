@@ -281,9 +281,7 @@ struct Recording {
 }
 
 impl Policy for Recording {
-    fn scale(&self) -> ParameterScale {
-        self.inner.scale()
-    }
+    type Scale = <EpsilonGreedy as Policy>::Scale;
     fn num_actions(&self) -> usize {
         self.inner.num_actions()
     }

@@ -165,9 +165,19 @@ impl QLambda {
 
     /// `Q(s, ·)`, the values of every action in `state`.
     pub fn values(&self, state: usize) -> &[f64] {
-        let n = self.num_actions.get();
-        let start = state * n;
-        &self.q[start..start + n]
+        self.row(state, self.num_actions.get())
+    }
+
+    /// `Q(s, ·)` for a caller that knows the row width `actions` (the
+    /// number of actions) itself: the step loop passes its environment's
+    /// `num_actions()`, a constant for tasks with a fixed action set, so
+    /// the row and every scan over it compile for that width (unrolled,
+    /// without bounds checks).
+    #[inline(always)]
+    pub(crate) fn row(&self, state: usize, actions: usize) -> &[f64] {
+        debug_assert_eq!(actions, self.num_actions.get(), "the row width is the table's");
+        let start = state * actions;
+        &self.q[start..start + actions]
     }
 
     /// `Q(s, a)`.
@@ -197,7 +207,13 @@ impl QLambda {
     /// has the discount γ; the paper's Eq. 11 omits it (`ρ = r + max_b
     /// Q(s',b)`). With γ = 1 the two agree (docs/MODEL.md §3).
     pub fn target(&self, reward: f64, next_state: usize, terminal: bool) -> f64 {
-        if terminal { reward } else { reward + self.params.gamma * self.max_value(next_state) }
+        self.target_in_rows(reward, next_state, terminal, self.num_actions.get())
+    }
+
+    /// [`target`](Self::target) with rows of width `actions` (see [`row`](Self::row)).
+    #[inline(always)]
+    fn target_in_rows(&self, reward: f64, next_state: usize, terminal: bool, actions: usize) -> f64 {
+        if terminal { reward } else { reward + self.params.gamma * max_value(self.row(next_state, actions)) }
     }
 
     /// Clears the trace list: call at the start of every episode (docs/MODEL.md §1.6).
@@ -226,14 +242,28 @@ impl QLambda {
     /// # Panics
     ///
     /// If a state or the action of `t` is outside the table.
+    #[inline]
+    pub fn learn(&mut self, t: &Transition, lambda: f64, alpha: f64, on_update: impl FnMut(usize, f64)) -> f64 {
+        self.learn_in_rows(t, self.num_actions, lambda, alpha, on_update)
+    }
+
+    /// [`learn`](Self::learn) with rows of width `actions`, which must be
+    /// the table's number of actions (see [`row`](Self::row)).
     // Inlined into the learner's step loop (see `Learner::update`).
     #[inline(always)]
-    pub fn learn(&mut self, t: &Transition, lambda: f64, alpha: f64, mut on_update: impl FnMut(usize, f64)) -> f64 {
+    pub(crate) fn learn_in_rows(
+        &mut self,
+        t: &Transition,
+        actions: NonZeroUsize,
+        lambda: f64,
+        alpha: f64,
+        mut on_update: impl FnMut(usize, f64),
+    ) -> f64 {
         debug_assert!((0.0..=1.0).contains(&lambda) && alpha > 0.0 && alpha <= 1.0, "λ = {lambda}, α = {alpha}");
+        debug_assert_eq!(actions, self.num_actions, "the row width is the table's");
         let QLambdaParams { gamma, trace_threshold, zero_other_traces, .. } = self.params;
         // Non-zero, so `p / actions` cannot panic and is compiled away when
         // `on_update` ignores the state.
-        let actions = self.num_actions;
         let n = actions.get();
         // An action past the row would silently update the next state's.
         // (A constant message: a formatted one grows the step loop.)
@@ -241,10 +271,10 @@ impl QLambda {
         let pair = t.state * n + t.action;
 
         // A1:15 — Δ ← r + γ·max_b Q(s',b) − Q(s,a)
-        let td_error = self.target(t.reward, t.next_state, t.terminal) - self.q[pair];
+        let td_error = self.target_in_rows(t.reward, t.next_state, t.terminal, n) - self.q[pair];
 
         // A1:18-19 — greedy test on the values before this update; ties count.
-        let greedy = self.q[pair] == self.max_value(t.state);
+        let greedy = self.q[pair] == max_value(self.row(t.state, n));
 
         if greedy {
             // A1:17 and A1:20-27 in one pass — the earlier traces decay by

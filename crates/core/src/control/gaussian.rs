@@ -127,6 +127,7 @@ impl GaussianReinforce {
     }
 
     /// Eq. 8: θ ~ bound[N(μ, σ)], clipped into `[theta_min, theta_max]`.
+    #[inline(always)]
     pub fn draw<R: Rng + ?Sized>(&self, rng: &mut R) -> f64 {
         let z: f64 = StandardNormal.sample(rng);
         bound(self.mu + self.sigma * z, self.bounds.theta_min, self.bounds.theta_max)
@@ -140,6 +141,7 @@ impl GaussianReinforce {
     /// update simultaneously from their old values; ρ̄ follows (Eq. 12).
     /// Under [`Advantage::Normalized`] the advantage is first divided by its
     /// running standard deviation and clipped, and σ moves on a log scale.
+    #[inline(always)]
     pub fn update(&mut self, theta: f64, rho: f64) {
         let RecBounds { theta_min, theta_max, sigma_min, sigma_max } = self.bounds;
         let (mu, sigma, step_size) = (self.mu, self.sigma, self.step_size);
@@ -178,6 +180,7 @@ impl GaussianReinforce {
 /// The paper's bound[·]: `x` clipped into `[low, high]`. Unlike
 /// `f64::clamp` it does not re-check `low ≤ high` on every step (settings are
 /// validated once); like it, it lets a NaN through, to be detected, not hidden.
+#[inline(always)]
 fn bound(x: f64, low: f64, high: f64) -> f64 {
     if x < low {
         low

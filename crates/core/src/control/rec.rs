@@ -6,7 +6,7 @@ use std::num::NonZeroU64;
 use rand::Rng;
 
 use super::{ExplorationControl, GaussianReinforce, RecBounds, RecParams, Rho, StepFeedback};
-use crate::policy::ParameterScale;
+use crate::policy::{ParameterScale, Scale};
 
 /// Local REC (Eq. 8-12, A1:5-6 and A1:33-36): a Gaussian per state.
 ///
@@ -26,18 +26,22 @@ use crate::policy::ParameterScale;
 /// assert_ne!(rec.learner(0).mu(), 0.5); // μ(0) moved; other states did not
 /// assert_eq!(rec.learner(1).mu(), 0.5);
 /// ```
+///
+/// `S` is the scale θ ↦ parameter: a run-time [`ParameterScale`] by default,
+/// or one fixed at compile time ([`Scale`]), as the dispatch point builds it
+/// for a policy's exploration parameter.
 #[derive(Debug, Clone)]
-pub struct RecLocal {
+pub struct RecLocal<S = ParameterScale> {
     learners: Vec<GaussianReinforce>,
-    scale: ParameterScale,
+    scale: S,
     bounds: RecBounds,
     rho: Rho,
     theta: f64,
 }
 
-impl RecLocal {
+impl<S: Scale> RecLocal<S> {
     /// One learner per state, each starting from `params`.
-    pub fn new(num_states: usize, scale: ParameterScale, params: RecParams) -> Self {
+    pub fn new(num_states: usize, scale: S, params: RecParams) -> Self {
         Self {
             learners: vec![params.learner(); num_states],
             scale,
@@ -58,12 +62,14 @@ impl RecLocal {
     }
 }
 
-impl ExplorationControl for RecLocal {
+impl<S: Scale> ExplorationControl for RecLocal<S> {
+    #[inline(always)]
     fn parameter<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> f64 {
         self.theta = self.learners[state].draw(rng);
         self.scale.value(self.theta)
     }
 
+    #[inline(always)]
     fn observe_step(&mut self, state: usize, feedback: &StepFeedback) {
         self.learners[state].update(self.theta, feedback.rho(self.rho));
     }
@@ -73,7 +79,7 @@ impl ExplorationControl for RecLocal {
     }
 
     fn scale(&self) -> Option<ParameterScale> {
-        Some(self.scale)
+        Some(self.scale.scale())
     }
 
     fn num_states(&self) -> Option<usize> {
@@ -97,17 +103,17 @@ impl ExplorationControl for RecLocal {
 /// draw: the common part of REC-global (held for an episode) and REC-segment
 /// (held for a segment).
 #[derive(Debug, Clone)]
-struct HeldGaussian {
+struct HeldGaussian<S> {
     learner: GaussianReinforce,
-    scale: ParameterScale,
+    scale: S,
     bounds: RecBounds,
     theta: f64,
     /// `scale.value(theta)`, what the policy gets.
     value: f64,
 }
 
-impl HeldGaussian {
-    fn new(scale: ParameterScale, params: RecParams) -> Self {
+impl<S: Scale> HeldGaussian<S> {
+    fn new(scale: S, params: RecParams) -> Self {
         let theta = params.mu_init;
         Self { learner: params.learner(), scale, bounds: params.bounds, theta, value: scale.value(theta) }
     }
@@ -134,7 +140,7 @@ macro_rules! held_gaussian_methods {
         }
 
         fn scale(&self) -> Option<ParameterScale> {
-            Some(self.held.scale)
+            Some(self.held.scale.scale())
         }
 
         fn gaussian(&self, _state: usize) -> Option<&GaussianReinforce> {
@@ -160,14 +166,16 @@ macro_rules! held_gaussian_methods {
 /// let tau = rec.parameter(0, &mut rng);
 /// assert_eq!(rec.parameter(7, &mut rng), tau); // held for the whole episode
 /// ```
+///
+/// `S` is the scale, as for [`RecLocal`].
 #[derive(Debug, Clone)]
-pub struct RecGlobal {
-    held: HeldGaussian,
+pub struct RecGlobal<S = ParameterScale> {
+    held: HeldGaussian<S>,
 }
 
-impl RecGlobal {
+impl<S: Scale> RecGlobal<S> {
     /// A learner starting from `params`.
-    pub fn new(scale: ParameterScale, params: RecParams) -> Self {
+    pub fn new(scale: S, params: RecParams) -> Self {
         Self { held: HeldGaussian::new(scale, params) }
     }
 
@@ -182,7 +190,7 @@ impl RecGlobal {
     }
 }
 
-impl ExplorationControl for RecGlobal {
+impl<S: Scale> ExplorationControl for RecGlobal<S> {
     fn begin_episode<R: Rng + ?Sized>(&mut self, rng: &mut R) {
         self.held.draw(rng);
     }
@@ -220,18 +228,20 @@ impl ExplorationControl for RecGlobal {
 /// rec.observe_step(3, &reward(3.0));               // ends it: ρ = (1 + 3)/2
 /// assert!((rec.learner().baseline() - 0.2).abs() < 1e-15); // 0 + 0.1·(2 − 0)
 /// ```
+///
+/// `S` is the scale, as for [`RecLocal`].
 #[derive(Debug, Clone)]
-pub struct RecSegment {
-    held: HeldGaussian,
+pub struct RecSegment<S = ParameterScale> {
+    held: HeldGaussian<S>,
     segment_steps: NonZeroU64,
     /// Steps of the current segment still to come; 0 before its first draw.
     left: u64,
     reward_sum: f64,
 }
 
-impl RecSegment {
+impl<S: Scale> RecSegment<S> {
     /// A learner starting from `params`, with segments of `segment_steps`.
-    pub fn new(scale: ParameterScale, params: RecParams, segment_steps: NonZeroU64) -> Self {
+    pub fn new(scale: S, params: RecParams, segment_steps: NonZeroU64) -> Self {
         Self { held: HeldGaussian::new(scale, params), segment_steps, left: 0, reward_sum: 0.0 }
     }
 
@@ -246,7 +256,7 @@ impl RecSegment {
     }
 }
 
-impl ExplorationControl for RecSegment {
+impl<S: Scale> ExplorationControl for RecSegment<S> {
     fn parameter<R: Rng + ?Sized>(&mut self, _state: usize, rng: &mut R) -> f64 {
         if self.left == 0 {
             self.held.draw(rng);
@@ -278,6 +288,6 @@ impl ExplorationControl for RecSegment {
 
 /// The values REC can give: its θ bounds through its scale (θ ↦ θ or
 /// θ ↦ exp θ, both increasing).
-fn value_range(scale: ParameterScale, bounds: &RecBounds) -> (f64, f64) {
+fn value_range(scale: impl Scale, bounds: &RecBounds) -> (f64, f64) {
     (scale.value(bounds.theta_min), scale.value(bounds.theta_max))
 }

@@ -14,7 +14,7 @@ use super::meta::{MetaSlot, MetaSpec};
 use super::{CellSpec, CellStats, ControlSpec, EnvironmentSpec, Job, NumericalError, PolicyKind, PolicySpec};
 use crate::agent::{QLambda, QLambdaParams};
 use crate::control::{ExplorationControl, Fixed, RecGlobal, RecLocal, RecSegment, SlotControl};
-use crate::policy::{EpsilonGreedy, MaxBoltzmann, Policy, Softmax, VdbeSoftmax};
+use crate::policy::{EpsilonGreedy, MaxBoltzmann, Policy, Scale, Softmax, VdbeSoftmax};
 use crate::run::{Learner, LearnerError};
 use crate::settings::{Lookup, Setting, SettingError, Values};
 
@@ -126,7 +126,9 @@ fn with_control<P: Policy + Clone + Send + Sync + 'static, V: LearnerVisitor>(
     policy: P,
     visitor: V,
 ) -> Result<V::Output, LearnerError> {
-    let scale = spec.policy.kind.scale();
+    // The policy's scale as a type: a linear-scale loop has no `exp`.
+    let scale = P::Scale::default();
+    debug_assert_eq!(scale.scale(), spec.policy.kind.scale(), "the policy's declaration has its type's scale");
     const AGREE: &str = "agent, policy and control are built for one task, the control on the policy's scale";
     match spec.control {
         ControlSpec::Fixed { value } => {

@@ -2,7 +2,7 @@
 
 use rand::{Rng, RngExt};
 
-use super::{ParameterScale, Policy, select};
+use super::{LinearScale, Policy, select};
 
 /// With probability ε a uniformly random action, else a greedy one (Eq. 4).
 ///
@@ -27,17 +27,18 @@ impl EpsilonGreedy {
 }
 
 impl Policy for EpsilonGreedy {
-    fn scale(&self) -> ParameterScale {
-        ParameterScale::Linear
-    }
+    type Scale = LinearScale;
 
     fn num_actions(&self) -> usize {
         self.num_actions
     }
 
+    // Inlined into the step loop, where `values.len()` is often a constant.
+    #[inline(always)]
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], _state: usize, epsilon: f64, rng: &mut R) -> usize {
-        // A1:5-11 — explore iff ξ < ε.
-        if rng.random::<f64>() < epsilon { rng.random_range(0..self.num_actions) } else { select::greedy(values, rng) }
+        // A1:5-11 — explore iff ξ < ε. (`values` has the policy's
+        // `num_actions` values: the learner checked that they agree.)
+        if rng.random::<f64>() < epsilon { rng.random_range(0..values.len()) } else { select::greedy(values, rng) }
     }
 
     fn probabilities(&self, values: &[f64], _state: usize, epsilon: f64, out: &mut [f64]) {

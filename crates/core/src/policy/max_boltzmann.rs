@@ -3,7 +3,7 @@
 
 use rand::{Rng, RngExt};
 
-use super::{ParameterScale, Policy, select};
+use super::{LinearScale, Policy, select};
 use crate::error::{ParameterError, Range, check_count};
 
 /// With probability ε a Boltzmann action over `Q(s,·)` scaled to [−1, 1] with
@@ -50,6 +50,7 @@ pub(super) fn check_temperature(temperature: f64) -> Result<f64, ParameterError>
 
 /// The explore-or-exploit step that MBE and VDBE-Softmax share: with
 /// probability `epsilon` a scaled-Boltzmann action, else a greedy one.
+#[inline(always)]
 pub(super) fn select_max_boltzmann<R: Rng + ?Sized>(
     values: &[f64],
     epsilon: f64,
@@ -58,6 +59,7 @@ pub(super) fn select_max_boltzmann<R: Rng + ?Sized>(
     rng: &mut R,
 ) -> usize {
     if rng.random::<f64>() < epsilon {
+        let weights = &mut weights[..values.len()];
         let sum = select::scaled_boltzmann_weights(values, temperature, weights);
         select::sample(weights, sum, rng)
     } else {
@@ -73,14 +75,14 @@ pub(super) fn max_boltzmann_probabilities(values: &[f64], epsilon: f64, temperat
 }
 
 impl Policy for MaxBoltzmann {
-    fn scale(&self) -> ParameterScale {
-        ParameterScale::Linear
-    }
+    type Scale = LinearScale;
 
     fn num_actions(&self) -> usize {
         self.weights.len()
     }
 
+    // Inlined into the step loop, where `values.len()` is often a constant.
+    #[inline(always)]
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], _state: usize, epsilon: f64, rng: &mut R) -> usize {
         select_max_boltzmann(values, epsilon, self.temperature, &mut self.weights, rng)
     }

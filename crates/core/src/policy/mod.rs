@@ -16,6 +16,8 @@ pub use max_boltzmann::MaxBoltzmann;
 pub use softmax::Softmax;
 pub use vdbe::VdbeSoftmax;
 
+use std::fmt;
+
 use rand::Rng;
 
 /// How a policy's parameter relates to the θ that REC draws.
@@ -59,11 +61,75 @@ impl ParameterScale {
     /// assert_eq!(ParameterScale::Linear.value(0.3), 0.3);
     /// assert_eq!(ParameterScale::Log.value(0.0), 1.0);
     /// ```
+    #[inline(always)]
     pub fn value(self, theta: f64) -> f64 {
         match self {
             ParameterScale::Linear => theta,
             ParameterScale::Log => crate::math::exp(theta),
         }
+    }
+}
+
+/// A map θ ↦ parameter value: a [`ParameterScale`] chosen at run time, or
+/// one fixed at compile time ([`LinearScale`], [`LogScale`]).
+///
+/// REC's controls are generic over it. The one dispatch point builds the
+/// exploration control with its policy's [`Policy::Scale`], so ε-Greedy's
+/// and MBE's loops never compute an `exp` (with a run-time scale the
+/// compiler computes `exp θ` on every draw and picks θ after it); the λ and
+/// α slots, whose scale is a setting, keep a run-time [`ParameterScale`].
+///
+/// ```
+/// use rec_lambda::policy::{LinearScale, LogScale, ParameterScale, Scale};
+/// assert_eq!((LinearScale.value(0.3), LinearScale.scale()), (0.3, ParameterScale::Linear));
+/// assert_eq!(LogScale.value(0.0), ParameterScale::Log.value(0.0));
+/// ```
+pub trait Scale: Copy + fmt::Debug + Send + Sync + 'static {
+    /// Which scale this is.
+    fn scale(self) -> ParameterScale;
+
+    /// θ ↦ parameter value, [`ParameterScale::value`] of [`scale`](Self::scale).
+    fn value(self, theta: f64) -> f64;
+}
+
+impl Scale for ParameterScale {
+    fn scale(self) -> ParameterScale {
+        self
+    }
+
+    #[inline(always)]
+    fn value(self, theta: f64) -> f64 {
+        ParameterScale::value(self, theta)
+    }
+}
+
+/// [`ParameterScale::Linear`] at compile time: the parameter is θ.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct LinearScale;
+
+impl Scale for LinearScale {
+    fn scale(self) -> ParameterScale {
+        ParameterScale::Linear
+    }
+
+    #[inline(always)]
+    fn value(self, theta: f64) -> f64 {
+        ParameterScale::Linear.value(theta)
+    }
+}
+
+/// [`ParameterScale::Log`] at compile time: the parameter is exp θ.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct LogScale;
+
+impl Scale for LogScale {
+    fn scale(self) -> ParameterScale {
+        ParameterScale::Log
+    }
+
+    #[inline(always)]
+    fn value(self, theta: f64) -> f64 {
+        ParameterScale::Log.value(theta)
     }
 }
 
@@ -85,8 +151,14 @@ impl ParameterScale {
 /// for (p, want) in p.iter().zip([0.1, 0.8, 0.1]) { assert!((p - want).abs() < 1e-15); }
 /// ```
 pub trait Policy {
-    /// How REC's θ maps to this policy's parameter.
-    fn scale(&self) -> ParameterScale;
+    /// How REC's θ maps to this policy's parameter, known at compile time
+    /// ([`LinearScale`] or [`LogScale`]).
+    type Scale: Scale + Default;
+
+    /// The same as a value: [`Self::Scale`]'s.
+    fn scale(&self) -> ParameterScale {
+        Self::Scale::default().scale()
+    }
 
     /// The number of actions the policy was built for.
     fn num_actions(&self) -> usize;

@@ -7,6 +7,7 @@ use crate::math::exp;
 
 /// A greedy action, ties broken uniformly at random among `A*(s)` (Eq. 4).
 /// Draws a random number only when there is a tie.
+#[inline(always)]
 pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
     let (mut best, mut best_action, mut ties) = (f64::NEG_INFINITY, 0, 0);
     for (a, &q) in values.iter().enumerate() {
@@ -28,6 +29,7 @@ pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
 /// Boltzmann weights `exp((Q(s,a) − max Q)/τ)` (Eq. 5, shifted by the max so
 /// no weight overflows and the greedy one is exactly 1). Returns their sum,
 /// which is ≥ 1 and finite for any finite values and τ > 0.
+#[inline(always)]
 pub(super) fn boltzmann_weights(values: &[f64], temperature: f64, weights: &mut [f64]) -> f64 {
     let best = crate::agent::max_value(values);
     let mut sum = 0.0;
@@ -41,6 +43,7 @@ pub(super) fn boltzmann_weights(values: &[f64], temperature: f64, weights: &mut 
 
 /// Boltzmann weights over the values scaled to [−1, 1]:
 /// `2·(Q − min)/(max − min) − 1`, all equal when `max == min` (MODEL.md §2).
+#[inline(always)]
 pub(super) fn scaled_boltzmann_weights(values: &[f64], temperature: f64, weights: &mut [f64]) -> f64 {
     // Halved before subtracting, so max − min cannot overflow for finite
     // values; halving is exact (but for subnormals), so the ratio has the
@@ -68,6 +71,7 @@ pub(super) fn scaled_boltzmann_weights(values: &[f64], temperature: f64, weights
 }
 
 /// Draws an index with probability `weights[i] / sum`.
+#[inline(always)]
 pub(super) fn sample<R: Rng + ?Sized>(weights: &[f64], sum: f64, rng: &mut R) -> usize {
     let mut u = rng.random::<f64>() * sum;
     for (a, &w) in weights.iter().enumerate() {

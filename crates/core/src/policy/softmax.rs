@@ -2,7 +2,7 @@
 
 use rand::Rng;
 
-use super::{ParameterScale, Policy, select};
+use super::{LogScale, Policy, select};
 
 /// Boltzmann selection over the raw values with temperature τ (Eq. 5).
 ///
@@ -30,17 +30,18 @@ impl Softmax {
 }
 
 impl Policy for Softmax {
-    fn scale(&self) -> ParameterScale {
-        ParameterScale::Log
-    }
+    type Scale = LogScale;
 
     fn num_actions(&self) -> usize {
         self.weights.len()
     }
 
+    // Inlined into the step loop, where `values.len()` is often a constant.
+    #[inline(always)]
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], _state: usize, temperature: f64, rng: &mut R) -> usize {
-        let sum = select::boltzmann_weights(values, temperature, &mut self.weights);
-        select::sample(&self.weights, sum, rng)
+        let weights = &mut self.weights[..values.len()];
+        let sum = select::boltzmann_weights(values, temperature, weights);
+        select::sample(weights, sum, rng)
     }
 
     fn probabilities(&self, values: &[f64], _state: usize, temperature: f64, out: &mut [f64]) {

@@ -3,7 +3,7 @@
 use rand::Rng;
 
 use super::max_boltzmann::{check_temperature, max_boltzmann_probabilities, select_max_boltzmann};
-use super::{ParameterScale, Policy};
+use super::{LogScale, Policy};
 use crate::error::{ParameterError, check_count};
 
 /// Max-Boltzmann with a per-state exploration rate ε(s) that follows the size
@@ -65,9 +65,7 @@ impl VdbeSoftmax {
 }
 
 impl Policy for VdbeSoftmax {
-    fn scale(&self) -> ParameterScale {
-        ParameterScale::Log
-    }
+    type Scale = LogScale;
 
     fn num_actions(&self) -> usize {
         self.weights.len()
@@ -77,6 +75,8 @@ impl Policy for VdbeSoftmax {
         Some(self.epsilon.len())
     }
 
+    // Inlined into the step loop, where `values.len()` is often a constant.
+    #[inline(always)]
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], state: usize, _sensitivity: f64, rng: &mut R) -> usize {
         select_max_boltzmann(values, self.epsilon[state], self.temperature, &mut self.weights, rng)
     }
@@ -93,6 +93,7 @@ impl Policy for VdbeSoftmax {
         Some(self.epsilon[state])
     }
 
+    #[inline(always)]
     fn observe_value_change(&mut self, state: usize, value_change: f64, sensitivity: f64) {
         // Eq. 7: ε(s_e) ← ε(s_e) + δ·[1 − exp(−|α·Δ·e|/φ) − ε(s_e)]. With a
         // tiny φ the quotient may overflow to ∞; exp(−∞) = 0 is then the exact
