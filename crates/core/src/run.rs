@@ -496,6 +496,7 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     /// task whose action set is fixed that is a constant, so this loop is
     /// compiled for it, every scan over a row unrolled and without bounds
     /// checks. Tasks whose action count is a setting keep the general loop.
+    #[inline(always)]
     fn step<E: Environment, R: Rng + ?Sized>(&mut self, env: &mut E, state: usize, rng: &mut R) -> Step {
         let actions = env.num_actions();
         // A1:5-11

@@ -180,13 +180,10 @@ impl GaussianReinforce {
 /// The paper's bound[·]: `x` clipped into `[low, high]`. Unlike
 /// `f64::clamp` it does not re-check `low ≤ high` on every step (settings are
 /// validated once); like it, it lets a NaN through, to be detected, not hidden.
+/// Two selects, no branch (they compile to `maxsd` and `minsd`): the clip of
+/// a drawn θ is taken at random.
 #[inline(always)]
 fn bound(x: f64, low: f64, high: f64) -> f64 {
-    if x < low {
-        low
-    } else if x > high {
-        high
-    } else {
-        x
-    }
+    let x = if x < low { low } else { x };
+    if x > high { high } else { x }
 }

@@ -9,18 +9,19 @@ use crate::math::exp;
 /// Draws a random number only when there is a tie.
 #[inline(always)]
 pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
-    let (mut best, mut best_action, mut ties) = (f64::NEG_INFINITY, 0, 0);
+    // One pass with selects, no branch per value (a data-dependent branch
+    // here mispredicts): the best value, its first action, how many tie.
+    let (mut best, mut first, mut ties) = (f64::NEG_INFINITY, 0, 0);
     for (a, &q) in values.iter().enumerate() {
-        if q > best {
-            (best, best_action, ties) = (q, a, 1);
-        } else if q == best {
-            ties += 1;
-        }
+        let (better, tie) = (q > best, q == best);
+        ties = if better { 1 } else { ties + usize::from(tie) };
+        first = if better { a } else { first };
+        best = if better { q } else { best };
     }
     // No tie; or no value compares at all (every one NaN): then action 0, and
     // the run's finiteness check reports the NaN rather than a panic here.
     if ties <= 1 {
-        return best_action;
+        return first;
     }
     let k = rng.random_range(0..ties);
     values.iter().enumerate().filter(|&(_, &q)| q == best).nth(k).map(|(a, _)| a).expect("k < ties")

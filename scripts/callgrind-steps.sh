@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Instructions per agent step, counted by callgrind (repeatable on a noisy machine):
+#
+#   scripts/callgrind-steps.sh [BINARY]
+#
+# BINARY defaults to target/release/rec-lambda (build it with
+# `cargo build --release --bin rec-lambda`). For each policy it runs one run of
+# the README's Speed workloads twice under callgrind, on one thread, with a
+# short and a long horizon, and divides the difference of the instruction
+# counts by the difference of the agent steps: start-up, parsing and writing
+# the results cancel out. The curve bin is as wide as the run, so the figure is
+# the step loop with its per-step recording. The workloads:
+#   crawler   REC-local, alpha = 1, gamma = 0.95, lambda = 0.9 (Figure 2's cells)
+#   two-goal  the two-goal mountain car, REC-global, alpha = 0.5, gamma = 1, lambda = 0.9
+# Environment: TASKS (default "crawler two-goal"), POLICIES (default all four).
+set -euo pipefail
+
+BINARY=${1:-target/release/rec-lambda}
+TASKS=${TASKS:-crawler two-goal}
+POLICIES=${POLICIES:-egreedy softmax mbe vdbe-softmax}
+command -v valgrind >/dev/null || { echo "valgrind is needed (apt-get install valgrind)" >&2; exit 1; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# experiment TASK POLICY LENGTH: the experiment file of one run.
+experiment() {
+    case $1 in
+    crawler)
+        printf 'name = "callgrind"\nenvironment.kind = "crawler"\n'
+        printf 'agent = { alpha = 1.0, gamma = 0.95, lambda = 0.9 }\n'
+        printf 'exploration = { policy = "%s", control = "rec-local" }\n' "$2"
+        printf 'run = { runs = 1, steps = %s, curve_bin = %s }\n' "$3" "$3" ;;
+    two-goal)
+        printf 'name = "callgrind"\nenvironment.kind = "two-goal-mountain-car"\n'
+        printf 'agent = { alpha = 0.5, gamma = 1.0, lambda = 0.9 }\n'
+        printf 'exploration = { policy = "%s", control = "rec-global" }\n' "$2"
+        printf 'run = { runs = 1, episodes = %s, curve_bin = %s }\n' "$3" "$3" ;;
+    *) echo "unknown task $1" >&2; exit 2 ;;
+    esac
+}
+
+# count TASK POLICY LENGTH: prints "instructions agent_steps".
+count() {
+    local dir=$work/$1-$2-$3
+    mkdir -p "$dir"
+    experiment "$1" "$2" "$3" >"$dir/x.toml"
+    valgrind --tool=callgrind --callgrind-out-file="$dir/out.cg" \
+        "$BINARY" run "$dir/x.toml" --threads 1 --out "$dir/out" >/dev/null 2>"$dir/valgrind.log"
+    local instructions steps
+    instructions=$(awk '/^summary:/ { print $2; exit }' "$dir/out.cg")
+    steps=$(awk -F': ' '/"agent_steps"/ { gsub(/,/, "", $2); print $2; exit }' "$dir/out/timing.json")
+    echo "$instructions $steps"
+}
+
+printf '%-10s %-13s %s\n' task policy "instructions per step"
+for task in $TASKS; do
+    case $task in crawler) short=100000 long=300000 ;; *) short=100 long=300 ;; esac
+    for policy in $POLICIES; do
+        read -r i1 s1 < <(count "$task" "$policy" "$short")
+        read -r i2 s2 < <(count "$task" "$policy" "$long")
+        printf '%-10s %-13s %d\n' "$task" "$policy" $(((i2 - i1) / (s2 - s1)))
+    done
+done
