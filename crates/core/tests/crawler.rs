@@ -74,6 +74,33 @@ fn transitions_at_corners_and_centre() {
     }
 }
 
+/// The compile-time successor table against the grid arithmetic, for every
+/// (state, action): UP row − 1 and LEFT column − 1 stopping at 0, DOWN
+/// row + 1 and RIGHT column + 1 stopping at 4.
+#[test]
+fn successor_table_matches_the_row_and_column_arithmetic() {
+    for state in 0..25usize {
+        let (row, col) = (state / 5, state % 5);
+        let want = [
+            (row.saturating_sub(1), col),
+            ((row + 1).min(4), col),
+            (row, col.saturating_sub(1)),
+            (row, (col + 1).min(4)),
+        ];
+        for (a, (r, c)) in [UP, DOWN, LEFT, RIGHT].into_iter().zip(want) {
+            assert_eq!(CrawlingRobot::successor(state, a), s(r, c), "successor({state}, {a})");
+        }
+    }
+    // A few by hand.
+    assert_eq!(CrawlingRobot::successor(0, UP), 0);
+    assert_eq!(CrawlingRobot::successor(0, DOWN), 5);
+    assert_eq!(CrawlingRobot::successor(0, LEFT), 0);
+    assert_eq!(CrawlingRobot::successor(24, RIGHT), 24);
+    assert_eq!(CrawlingRobot::successor(24, UP), 19);
+    assert_eq!(CrawlingRobot::successor(12, LEFT), 11);
+    assert_eq!(CrawlingRobot::successor(12, RIGHT), 13);
+}
+
 /// The same through `step`: walk from (0,0) around all four corners.
 #[test]
 fn step_walks_the_border() {

@@ -30,6 +30,40 @@ pub enum CrawlerAction {
 impl CrawlerAction {
     /// All actions, in index order (the order of the model's columns).
     pub const ALL: [CrawlerAction; 4] = [Self::Up, Self::Down, Self::Left, Self::Right];
+
+    /// Where this move leads from `state`: one step along its row or column,
+    /// or `state` itself when that step would leave the grid.
+    const fn apply(self, state: usize) -> usize {
+        let (row, col) = (state / SIDE, state % SIDE);
+        let (row, col) = match self {
+            Self::Up => (row.saturating_sub(1), col),
+            Self::Down => (if row + 1 < SIDE { row + 1 } else { row }, col),
+            Self::Left => (row, col.saturating_sub(1)),
+            Self::Right => (row, if col + 1 < SIDE { col + 1 } else { col }),
+        };
+        row * SIDE + col
+    }
+}
+
+/// `SUCCESSORS[state][action]`: the grid's moves, worked out at compile time
+/// so that a step reads one byte instead of dividing and branching.
+const SUCCESSORS: [[u8; 4]; SIDE * SIDE] = successor_table();
+
+// Every successor is a state: a byte holds it.
+const _: () = assert!(SIDE * SIDE <= 1 << u8::BITS);
+
+const fn successor_table() -> [[u8; 4]; SIDE * SIDE] {
+    let mut table = [[0; 4]; SIDE * SIDE];
+    let mut state = 0;
+    while state < SIDE * SIDE {
+        let mut a = 0;
+        while a < CrawlerAction::ALL.len() {
+            table[state][a] = CrawlerAction::ALL[a].apply(state) as u8;
+            a += 1;
+        }
+        state += 1;
+    }
+    table
 }
 
 /// A problem in a reward-model table.
@@ -113,6 +147,7 @@ impl RewardModel {
     }
 
     /// The model's reward for `action` in `state` (no noise).
+    #[inline]
     pub fn expected_reward(&self, state: usize, action: usize) -> f64 {
         self.rewards[state][action]
     }
@@ -154,16 +189,16 @@ impl CrawlingRobot {
         &self.model
     }
 
-    /// Where `action` leads from `state`; a move into the border stays put.
+    /// Where `action` (a [`CrawlerAction`] index) leads from `state`: one
+    /// row or column over; a move into the border stays put. Read from a
+    /// table built at compile time.
+    ///
+    /// # Panics
+    ///
+    /// If `state` is not below 25 or `action` not below 4.
+    #[inline]
     pub fn successor(state: usize, action: usize) -> usize {
-        let (row, col) = (state / SIDE, state % SIDE);
-        let (row, col) = match action {
-            0 => (row.saturating_sub(1), col),
-            1 => ((row + 1).min(SIDE - 1), col),
-            2 => (row, col.saturating_sub(1)),
-            _ => (row, (col + 1).min(SIDE - 1)),
-        };
-        row * SIDE + col
+        usize::from(SUCCESSORS[state][action])
     }
 }
 
@@ -181,6 +216,7 @@ impl Environment for CrawlingRobot {
         self.state
     }
 
+    #[inline]
     fn step<R: Rng + ?Sized>(&mut self, action: usize, rng: &mut R) -> Step {
         let mut reward = self.model.expected_reward(self.state, action);
         // No draw at all when noise is off, so the noiseless robot consumes
