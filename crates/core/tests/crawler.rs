@@ -101,6 +101,18 @@ fn successor_table_matches_the_row_and_column_arithmetic() {
     assert_eq!(CrawlingRobot::successor(12, RIGHT), 13);
 }
 
+/// The embedded model is parsed once: every call gives the same model, the
+/// one the CSV reads to.
+#[test]
+fn measured_model_is_the_same_on_every_call() {
+    let first = RewardModel::measured();
+    let second = RewardModel::measured();
+    assert_eq!(first, second);
+    let csv = include_str!("../data/crawler-reward-model.csv");
+    assert_eq!(RewardModel::from_csv(csv.as_bytes()).unwrap(), first);
+    assert_eq!(*CrawlingRobot::new(1.0).model(), first);
+}
+
 /// The same through `step`: walk from (0,0) around all four corners.
 #[test]
 fn step_walks_the_border() {

@@ -1,5 +1,7 @@
 //! The crawling robot of Section 4.1: a 5 × 5 grid of joint positions.
 
+use std::sync::LazyLock;
+
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 
@@ -66,6 +68,12 @@ const fn successor_table() -> [[u8; 4]; SIDE * SIDE] {
     table
 }
 
+/// The embedded model, parsed once on first use.
+static MEASURED_MODEL: LazyLock<RewardModel> = LazyLock::new(|| {
+    RewardModel::from_csv(MEASURED_MODEL_CSV.as_bytes())
+        .expect("the embedded reward model is checked by the test suite")
+});
+
 /// A problem in a reward-model table.
 #[derive(Debug, thiserror::Error)]
 pub enum RewardModelError {
@@ -110,7 +118,8 @@ struct ModelRow {
 }
 
 impl RewardModel {
-    /// The measured model of the real robot shipped with the crate.
+    /// The measured model of the real robot shipped with the crate (parsed
+    /// once, on the first call; every call returns a copy).
     ///
     /// ```
     /// use rec_lambda::env::{CrawlerAction, RewardModel};
@@ -119,7 +128,7 @@ impl RewardModel {
     /// assert_eq!(model.expected_reward(3 * 5 + 3, CrawlerAction::Down as usize), 23.0);
     /// ```
     pub fn measured() -> Self {
-        Self::from_csv(MEASURED_MODEL_CSV.as_bytes()).expect("the embedded reward model is checked by the test suite")
+        *MEASURED_MODEL
     }
 
     /// Reads a model in the format of `data/crawler-reward-model.csv`:
