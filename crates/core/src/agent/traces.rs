@@ -111,15 +111,40 @@ impl TraceList {
         row: Option<Range<usize>>,
         mut credit: impl FnMut(usize, f64, f64),
     ) {
-        let mut kept = 0;
+        // A pair whose decayed trace is below Θ leaves first (it would have
+        // left at the end of the previous step), even the visited one: it is
+        // appended again below, as Algorithm 1 does.
+        let leaves =
+            |p: usize, decayed: f64| decayed < threshold || (p != pair && row.as_ref().is_some_and(|r| r.contains(&p)));
+        let len = self.entries.len();
         let mut visited = false;
-        for i in 0..self.entries.len() {
-            let TraceEntry { pair: p, trace, alpha: alpha_p } = self.entries[i];
+        // Up to the first entry that leaves, every entry stays where it is
+        // and only what changed is written: the decayed trace, or 1 and this
+        // visit's α for `pair`.
+        let mut i = 0;
+        while i < len {
+            let e = &mut self.entries[i];
+            let decayed = decay * e.trace;
+            if leaves(e.pair, decayed) {
+                break;
+            }
+            if e.pair == pair {
+                visited = true;
+                e.trace = 1.0;
+                e.alpha = alpha;
+            } else {
+                e.trace = decayed;
+            }
+            credit(e.pair, e.alpha, e.trace);
+            i += 1;
+        }
+        // After it, the kept entries close up over those that left: each one
+        // moves down and is written whole.
+        let mut kept = i;
+        for j in i + 1..len {
+            let TraceEntry { pair: p, trace, alpha: alpha_p } = self.entries[j];
             let decayed = decay * trace;
-            // A pair whose decayed trace is below Θ leaves first (it would
-            // have left at the end of the previous step), even the visited
-            // one: it is appended again below, as Algorithm 1 does.
-            if decayed < threshold || (p != pair && row.as_ref().is_some_and(|r| r.contains(&p))) {
+            if leaves(p, decayed) {
                 continue;
             }
             let entry = if p == pair {
