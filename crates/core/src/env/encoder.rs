@@ -96,6 +96,12 @@ pub struct GridEncoder {
     highs: Vec<f64>,
     bins: Vec<usize>,
     num_states: usize,
+    /// Every dimension's edges 0..=bins, one dimension after the other
+    /// ([`edge`](Self::edge)), computed once: [`bin`](Self::bin) compares
+    /// with them on every step.
+    edges: Vec<f64>,
+    /// Where each dimension's edges start in `edges`.
+    edge_starts: Vec<usize>,
 }
 
 impl GridEncoder {
@@ -128,7 +134,12 @@ impl GridEncoder {
             }
             num_states = num_states.checked_mul(n).ok_or(GridError::TooManyStates)?;
         }
-        Ok(Self { lows: lows.to_vec(), highs: highs.to_vec(), bins: bins.to_vec(), num_states })
+        let (mut edges, mut edge_starts) = (Vec::new(), Vec::with_capacity(bins.len()));
+        for ((&low, &high), &n) in lows.iter().zip(highs).zip(bins) {
+            edge_starts.push(edges.len());
+            edges.extend((0..=n).map(|k| edge_of(low, high, n, k)));
+        }
+        Ok(Self { lows: lows.to_vec(), highs: highs.to_vec(), bins: bins.to_vec(), num_states, edges, edge_starts })
     }
 
     /// The grid with `bins` over `env`'s
@@ -188,14 +199,7 @@ impl GridEncoder {
     pub fn edge(&self, dim: usize, k: usize) -> f64 {
         let n = self.bins[dim];
         assert!(k <= n, "grid: edge {k} of dimension {dim}, which has {n} bins");
-        let (low, high) = (self.lows[dim], self.highs[dim]);
-        if k == 0 {
-            low
-        } else if k == n {
-            high
-        } else {
-            low + (high - low) * (k as f64 / n as f64)
-        }
+        self.edges[self.edge_starts[dim] + k]
     }
 
     /// The bin of `value` in dimension `dim` (clamped into the range).
@@ -212,6 +216,7 @@ impl GridEncoder {
     /// # Panics
     ///
     /// If `value` is NaN, or `dim` is not a dimension.
+    #[inline]
     pub fn bin(&self, dim: usize, value: f64) -> usize {
         assert!(!value.is_nan(), "grid: NaN in dimension {dim}");
         let n = self.bins[dim];
@@ -222,17 +227,30 @@ impl GridEncoder {
         if value >= high {
             return n - 1;
         }
+        // The dimension's edges 0..=n.
+        let edges = &self.edges[self.edge_starts[dim]..][..=n];
         // The arithmetic guess can be one off next to an edge; settle it
         // against the edges themselves, so the documented rule holds exactly.
         let mut k = (((value - low) / (high - low)) * n as f64) as usize;
         k = k.min(n - 1);
-        while k + 1 < n && value >= self.edge(dim, k + 1) {
+        while k + 1 < n && value >= edges[k + 1] {
             k += 1;
         }
-        while k > 0 && value < self.edge(dim, k) {
+        while k > 0 && value < edges[k] {
             k -= 1;
         }
         k
+    }
+}
+
+/// Edge `k` of `n` bins over `[low, high]` ([`GridEncoder::edge`]).
+fn edge_of(low: f64, high: f64, n: usize, k: usize) -> f64 {
+    if k == 0 {
+        low
+    } else if k == n {
+        high
+    } else {
+        low + (high - low) * (k as f64 / n as f64)
     }
 }
 
@@ -245,6 +263,7 @@ impl StateEncoder for GridEncoder {
     ///
     /// If `observation` does not have [`dimension`](GridEncoder::dimension)
     /// components, or one is NaN.
+    #[inline]
     fn encode(&self, observation: &[f64]) -> usize {
         assert_eq!(
             observation.len(),
@@ -389,6 +408,7 @@ impl<E: ContinuousEnvironment, S: StateEncoder> Environment for Tabular<E, S> {
         self.state()
     }
 
+    #[inline]
     fn step<R: Rng + ?Sized>(&mut self, action: usize, rng: &mut R) -> Step {
         let outcome = self.env.step(action, rng);
         Step { state: self.state(), reward: outcome.reward, terminal: outcome.terminal }

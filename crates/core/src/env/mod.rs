@@ -10,6 +10,7 @@ mod cliff_walking;
 mod continuous;
 mod crawler;
 mod encoder;
+mod fixed_actions;
 mod frozen_lake;
 mod mountain_car;
 mod tabular_model;
@@ -18,6 +19,7 @@ mod taxi;
 pub use continuous::{ContinuousEnvironment, ObservationError, StepOutcome};
 pub use crawler::{CrawlerAction, CrawlingRobot, RewardModel, RewardModelError};
 pub use encoder::{GridEncoder, GridError, StateEncoder, Tabular};
+pub use fixed_actions::FixedActions;
 pub use mountain_car::{MOUNTAIN_CAR_BINS, MountainCar, TwoGoalMountainCar, TwoGoalSettings, TwoGoalSettingsError};
 
 pub use cliff_walking::{CLIFF_COLS, CLIFF_GOAL, CLIFF_ROWS, CLIFF_START, CliffWalkingSettings};

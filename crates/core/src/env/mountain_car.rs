@@ -47,6 +47,7 @@ impl Physics {
     ///
     /// The grouping matters for bit-equality: Gymnasium adds the bracketed sum
     /// to the old velocity in one `+=`, so the two terms are summed first.
+    #[inline]
     fn step(&self, position: f64, velocity: f64, push: f64) -> (f64, f64) {
         let mut velocity = velocity + (push * self.force + crate::math::cos(3.0 * position) * -self.gravity);
         velocity = velocity.clamp(-self.max_speed, self.max_speed);
@@ -175,6 +176,7 @@ impl ContinuousEnvironment for MountainCar {
     /// # Panics
     ///
     /// If `action` is not 0, 1 or 2.
+    #[inline]
     fn step<R: Rng + ?Sized>(&mut self, action: usize, _rng: &mut R) -> StepOutcome {
         assert!(action < 3, "mountain car: action {action} is not 0, 1 or 2");
         // Gymnasium's `(action - 1) * force`: an int times a float.
@@ -257,7 +259,7 @@ impl Default for TwoGoalSettings {
             right_goal_reward: 100.0,
             start_position: -0.5,
             start_velocity: 0.0,
-            accelerations: vec![-1.0, -0.5, 0.0, 0.5, 1.0],
+            accelerations: Self::DEFAULT_ACCELERATIONS.to_vec(),
             force: MountainCar::FORCE,
             gravity: MountainCar::GRAVITY,
             max_speed: MountainCar::MAX_SPEED,
@@ -292,6 +294,9 @@ pub enum TwoGoalSettingsError {
 }
 
 impl TwoGoalSettings {
+    /// The default actions: full and half pushes left and right, and none.
+    pub const DEFAULT_ACCELERATIONS: [f64; 5] = [-1.0, -0.5, 0.0, 0.5, 1.0];
+
     /// Checks that the settings describe a task: every number finite; force
     /// and gravity ≥ 0, max_speed > 0; at least one action;
     /// `min_position ≤ left_goal_position < start_position <
@@ -509,6 +514,7 @@ impl ContinuousEnvironment for TwoGoalMountainCar {
     /// # Panics
     ///
     /// If `action` is not below [`num_actions`](ContinuousEnvironment::num_actions).
+    #[inline]
     fn step<R: Rng + ?Sized>(&mut self, action: usize, _rng: &mut R) -> StepOutcome {
         let s = &self.settings;
         let push = *s

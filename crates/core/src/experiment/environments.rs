@@ -11,7 +11,7 @@ use serde::Serialize;
 
 use super::spec::check_reward_scale;
 use crate::env::{
-    CliffWalkingSettings, ContinuousEnvironment, CrawlingRobot, Environment, FROZEN_LAKE_GOALS, FrozenLakeError,
+    CliffWalkingSettings, ContinuousEnvironment, CrawlingRobot, Environment, FixedActions, FROZEN_LAKE_GOALS, FrozenLakeError,
     FrozenLakeSettings, MOUNTAIN_CAR_BINS, ModelEnvironment, MountainCar, Tabular, TaxiSettings, TwoGoalMountainCar,
     TwoGoalSettings, TwoGoalSettingsError,
 };
@@ -482,7 +482,13 @@ impl EnvironmentSpec {
             }
             EnvironmentSpec::TwoGoalMountainCar { bins, settings } => {
                 let car = TwoGoalMountainCar::new(settings.clone()).expect("settings are validated");
-                visitor.visit(Tabular::grid(car, bins).expect("bins are validated"))
+                let car = Tabular::grid(car, bins).expect("bins are validated");
+                // The default accelerations get the loop compiled for their
+                // number of actions; other counts the general one.
+                match FixedActions::<_, { TwoGoalSettings::DEFAULT_ACCELERATIONS.len() }>::new(car) {
+                    Ok(car) => visitor.visit(car),
+                    Err(car) => visitor.visit(car),
+                }
             }
             EnvironmentSpec::FrozenLake(lake) => {
                 visitor.visit(ModelEnvironment::new(lake.model().expect("the lake is validated")))
