@@ -109,13 +109,33 @@ impl TraceList {
         pair: usize,
         alpha: f64,
         row: Option<Range<usize>>,
+        credit: impl FnMut(usize, f64, f64),
+    ) {
+        // Two copies of the pass, so the usual case (no row) tests nothing
+        // per entry for it.
+        match row {
+            None => self.pass(decay, threshold, pair, alpha, |_| false, credit),
+            Some(row) => self.pass(decay, threshold, pair, alpha, |p| p != pair && row.contains(&p), credit),
+        }
+    }
+
+    /// [`decay_replace_credit`](Self::decay_replace_credit)'s pass, with
+    /// `zeroed(p)` telling whether pair `p` leaves as another action of the
+    /// visited state.
+    #[inline(always)]
+    fn pass(
+        &mut self,
+        decay: f64,
+        threshold: f64,
+        pair: usize,
+        alpha: f64,
+        zeroed: impl Fn(usize) -> bool,
         mut credit: impl FnMut(usize, f64, f64),
     ) {
         // A pair whose decayed trace is below Θ leaves first (it would have
         // left at the end of the previous step), even the visited one: it is
         // appended again below, as Algorithm 1 does.
-        let leaves =
-            |p: usize, decayed: f64| decayed < threshold || (p != pair && row.as_ref().is_some_and(|r| r.contains(&p)));
+        let leaves = |p: usize, decayed: f64| decayed < threshold || zeroed(p);
         let len = self.entries.len();
         let mut visited = false;
         // Up to the first entry that leaves, every entry stays where it is

@@ -225,7 +225,9 @@ impl Environment for CrawlingRobot {
         self.state
     }
 
-    #[inline]
+    // Into the learner's step loop: out of line it costs a call frame and
+    // the generator's state leaves registers (about 15 instructions a step).
+    #[inline(always)]
     fn step<R: Rng + ?Sized>(&mut self, action: usize, rng: &mut R) -> Step {
         let mut reward = self.model.expected_reward(self.state, action);
         // No draw at all when noise is off, so the noiseless robot consumes
