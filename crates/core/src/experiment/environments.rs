@@ -11,9 +11,9 @@ use serde::Serialize;
 
 use super::spec::check_reward_scale;
 use crate::env::{
-    CliffWalkingSettings, ContinuousEnvironment, CrawlingRobot, Environment, FixedActions, FROZEN_LAKE_GOALS, FrozenLakeError,
-    FrozenLakeSettings, MOUNTAIN_CAR_BINS, ModelEnvironment, MountainCar, Tabular, TaxiSettings, TwoGoalMountainCar,
-    TwoGoalSettings, TwoGoalSettingsError,
+    CliffWalkingSettings, ContinuousEnvironment, CrawlingRobot, Environment, FROZEN_LAKE_GOALS, FixedActions,
+    FrozenLakeError, FrozenLakeSettings, MOUNTAIN_CAR_BINS, ModelEnvironment, MountainCar, Tabular, TaxiSettings,
+    TwoGoalMountainCar, TwoGoalSettings, TwoGoalSettingsError,
 };
 use crate::error::ParameterError;
 use crate::settings::{Lookup, Setting, SettingError, SettingType, SettingValue, Values};
