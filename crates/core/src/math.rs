@@ -147,6 +147,11 @@ pub fn exp(x: f64) -> f64 {
     // One unsigned comparison sends |x| < 2^-54, |x| >= 512, infinities and NaN
     // to the cold path.
     if abstop.wrapping_sub(EXP_TOP_TINY) >= EXP_TOP_512 - EXP_TOP_TINY {
+        // e^x rounds to 0 for x ≤ −1024 (−∞ too): Boltzmann weights at a
+        // small temperature are often there, so this case skips the call.
+        if x <= -1024.0 {
+            return 0.0;
+        }
         return exp_special(x);
     }
     let (tmp, sbits, _) = exp_reduced(x);

@@ -248,20 +248,25 @@ impl ContinuingRecorder {
 
     /// The reward of step `t`; closes a bin into `stats` when it is full, and
     /// returns that bin's index then.
+    // Inlined into the step loop; closing a bin is not.
+    #[inline(always)]
     pub fn reward(&mut self, t: u64, reward: f64, stats: &mut CellStats) -> Option<usize> {
         self.total += reward;
         self.bin_total += reward;
         self.bin_left -= 1;
-        if self.bin_left == 0 {
-            let start = t / self.bin * self.bin;
-            let width = t + 1 - start;
-            let bin = (t / self.bin) as usize;
-            stats.curve[bin][0].push(self.bin_total / width as f64);
-            self.bin_total = 0.0;
-            self.bin_left = self.bin.min(self.steps - (t + 1));
-            return Some(bin);
-        }
-        None
+        if self.bin_left == 0 { Some(self.close_bin(t, stats)) } else { None }
+    }
+
+    /// Closes the bin that step `t` ends into `stats`; returns its index.
+    #[inline(never)]
+    fn close_bin(&mut self, t: u64, stats: &mut CellStats) -> usize {
+        let start = t / self.bin * self.bin;
+        let width = t + 1 - start;
+        let bin = (t / self.bin) as usize;
+        stats.curve[bin][0].push(self.bin_total / width as f64);
+        self.bin_total = 0.0;
+        self.bin_left = self.bin.min(self.steps - (t + 1));
+        bin
     }
 
     /// Closes the run.
