@@ -16,8 +16,13 @@ use rand::Rng;
 use rec_lambda::ParameterError;
 use rec_lambda::agent::{QLambda, QLambdaParams, Transition};
 use rec_lambda::control::{ExplorationControl, Fixed, RecGlobal, RecLocal, RecParams};
-use rec_lambda::env::{CrawlingRobot, Environment, MOUNTAIN_CAR_BINS, MountainCar, Step, Tabular};
-use rec_lambda::policy::{EpsilonGreedy, MaxBoltzmann, ParameterScale, Policy, Softmax, VdbeSoftmax};
+use rec_lambda::env::{
+    CrawlingRobot, Environment, FixedActions, MOUNTAIN_CAR_BINS, MountainCar, Step, Tabular, TwoGoalMountainCar,
+};
+use rec_lambda::experiment::PolicyKind;
+use rec_lambda::policy::{
+    EpsilonGreedy, LinearScale, LogScale, MaxBoltzmann, ParameterScale, Policy, Scale, Softmax, VdbeSoftmax,
+};
 use rec_lambda::run::{Learner, LearnerError, Part, RunRng, StepParameters, run_rng};
 
 fn tr(state: usize, action: usize, reward: f64, next_state: usize, terminal: bool) -> Transition {
@@ -630,4 +635,70 @@ fn rand_is_re_exported() {
     use rec_lambda::rand::RngExt as _;
     let x: f64 = run_rng(1, 0, 0).random();
     assert!((0.0..1.0).contains(&x));
+}
+
+// ---------------------------------------------------------------------------
+// What the dispatch point fixes at compile time changes no number
+// ---------------------------------------------------------------------------
+
+/// The Q table, the return and the length of the first `episodes` episodes.
+fn episodes_of<E: Environment, C: ExplorationControl>(
+    env: &mut E,
+    control: C,
+    episodes: usize,
+) -> (Vec<f64>, Vec<f64>) {
+    let params = QLambdaParams::new(0.5, 1.0, 0.9).unwrap();
+    let mut learner = Learner::for_env(env, params, EpsilonGreedy::new(env.num_actions()), control).unwrap();
+    let mut rng = run_rng(3, 7, 0);
+    let mut returns = Vec::new();
+    for _ in 0..episodes {
+        let episode = learner.run_episode(env, 300, &mut rng).unwrap();
+        returns.extend([episode.episode_return, episode.length as f64]);
+    }
+    (learner.agent.table().to_vec(), returns)
+}
+
+/// The two-goal car runs as `FixedActions<_, 5>` (rows of width 5 compiled
+/// in) when it has its default accelerations: the loop must give the same
+/// bits as the general one, which reads the width at run time.
+#[test]
+fn a_compiled_row_width_gives_the_bits_of_the_run_time_width() {
+    let car = || Tabular::grid(TwoGoalMountainCar::default(), &MOUNTAIN_CAR_BINS).unwrap();
+    let rec = || RecLocal::new(400, ParameterScale::Linear, RecParams::defaults(ParameterScale::Linear, 0.5));
+    let (general_q, general) = episodes_of(&mut car(), rec(), 20);
+    let mut fixed = FixedActions::<_, 5>::new(car()).expect("the default car has 5 actions");
+    let (fixed_q, compiled) = episodes_of(&mut fixed, rec(), 20);
+    assert_eq!(general, compiled);
+    assert!(general_q.iter().zip(&fixed_q).all(|(a, b)| a.to_bits() == b.to_bits()), "Q tables differ");
+    assert!(general_q.iter().any(|&q| q != 0.0), "the runs learned nothing: the comparison would be empty");
+    // A wrong width cannot be built: the car is handed back.
+    assert!(FixedActions::<_, 3>::new(car()).is_err());
+}
+
+/// `LinearScale` and `LogScale` (the scale as a type, as the dispatch point
+/// builds REC for a policy) draw and map exactly as the run-time
+/// `ParameterScale`: θ itself on the linear scale, exp θ on the log one.
+#[test]
+fn compile_time_scales_give_the_values_of_the_run_time_scale() {
+    fn values<S: Scale>(scale: S, params: RecParams) -> Vec<u64> {
+        let mut rec = RecLocal::new(3, scale, params);
+        let mut rng = run_rng(1, 2, 3);
+        (0..200).map(|t| rec.parameter(t % 3, &mut rng).to_bits()).collect()
+    }
+    let linear = RecParams::defaults(ParameterScale::Linear, 0.5);
+    let log = RecParams::defaults(ParameterScale::Log, 0.5);
+    assert_eq!(values(LinearScale, linear), values(ParameterScale::Linear, linear));
+    assert_eq!(values(LogScale, log), values(ParameterScale::Log, log));
+    // The two scales differ (so the comparisons above can fail): e^θ ≠ θ.
+    assert_ne!(values(LinearScale, log), values(LogScale, log));
+    // Each policy's scale type is the scale its declaration names.
+    for kind in PolicyKind::ALL {
+        let scale = match kind {
+            PolicyKind::Egreedy => EpsilonGreedy::new(2).scale(),
+            PolicyKind::Softmax => Softmax::new(2).scale(),
+            PolicyKind::Mbe => MaxBoltzmann::new(2, 1.0).unwrap().scale(),
+            PolicyKind::VdbeSoftmax => VdbeSoftmax::new(2, 2, 1.0).unwrap().scale(),
+        };
+        assert_eq!(scale, kind.scale(), "{}", kind.name());
+    }
 }
