@@ -102,6 +102,9 @@ pub struct GridEncoder {
     edges: Vec<f64>,
     /// Where each dimension's edges start in `edges`.
     edge_starts: Vec<usize>,
+    /// `bins / (high − low)` of each dimension: [`bin`](Self::bin)'s first
+    /// guess, which the edges then settle.
+    scales: Vec<f64>,
 }
 
 impl GridEncoder {
@@ -139,7 +142,9 @@ impl GridEncoder {
             edge_starts.push(edges.len());
             edges.extend((0..=n).map(|k| edge_of(low, high, n, k)));
         }
-        Ok(Self { lows: lows.to_vec(), highs: highs.to_vec(), bins: bins.to_vec(), num_states, edges, edge_starts })
+        let scales = lows.iter().zip(highs).zip(bins).map(|((&low, &high), &n)| n as f64 / (high - low)).collect();
+        let (lows, highs, bins) = (lows.to_vec(), highs.to_vec(), bins.to_vec());
+        Ok(Self { lows, highs, bins, num_states, edges, edge_starts, scales })
     }
 
     /// The grid with `bins` over `env`'s
@@ -230,8 +235,9 @@ impl GridEncoder {
         // The dimension's edges 0..=n.
         let edges = &self.edges[self.edge_starts[dim]..][..=n];
         // The arithmetic guess can be one off next to an edge; settle it
-        // against the edges themselves, so the documented rule holds exactly.
-        let mut k = (((value - low) / (high - low)) * n as f64) as usize;
+        // against the edges themselves, so the documented rule holds exactly
+        // (and the bin does not depend on how the guess was rounded).
+        let mut k = ((value - low) * self.scales[dim]) as usize;
         k = k.min(n - 1);
         while k + 1 < n && value >= edges[k + 1] {
             k += 1;
