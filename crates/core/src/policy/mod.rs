@@ -88,18 +88,18 @@ pub trait Scale: Copy + fmt::Debug + Send + Sync + 'static {
     /// Which scale this is.
     fn scale(self) -> ParameterScale;
 
-    /// θ ↦ parameter value, [`ParameterScale::value`] of [`scale`](Self::scale).
-    fn value(self, theta: f64) -> f64;
+    /// θ ↦ parameter value, [`ParameterScale::value`] of [`scale`](Self::scale)
+    /// (for a compile-time scale the `match` there folds away).
+    #[inline(always)]
+    fn value(self, theta: f64) -> f64 {
+        self.scale().value(theta)
+    }
 }
 
 impl Scale for ParameterScale {
+    #[inline(always)]
     fn scale(self) -> ParameterScale {
         self
-    }
-
-    #[inline(always)]
-    fn value(self, theta: f64) -> f64 {
-        ParameterScale::value(self, theta)
     }
 }
 
@@ -108,13 +108,9 @@ impl Scale for ParameterScale {
 pub struct LinearScale;
 
 impl Scale for LinearScale {
+    #[inline(always)]
     fn scale(self) -> ParameterScale {
         ParameterScale::Linear
-    }
-
-    #[inline(always)]
-    fn value(self, theta: f64) -> f64 {
-        ParameterScale::Linear.value(theta)
     }
 }
 
@@ -123,13 +119,9 @@ impl Scale for LinearScale {
 pub struct LogScale;
 
 impl Scale for LogScale {
+    #[inline(always)]
     fn scale(self) -> ParameterScale {
         ParameterScale::Log
-    }
-
-    #[inline(always)]
-    fn value(self, theta: f64) -> f64 {
-        ParameterScale::Log.value(theta)
     }
 }
 
