@@ -471,9 +471,14 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         let StepParameters { exploration, lambda, alpha } = *parameters;
         let policy = &mut self.policy;
         let width = NonZeroUsize::new(actions).expect("a learner has at least one action");
-        self.agent.learn_in_rows(t, width, lambda, alpha, |s_e, change| {
-            policy.observe_value_change(s_e, change, exploration)
-        });
+        self.agent.learn_in_rows(
+            t,
+            width,
+            lambda,
+            alpha,
+            #[inline(always)]
+            |s_e, change| policy.observe_value_change(s_e, change, exploration),
+        );
         // A1:32-36 — local REC, with ρ from the updated values (and
         // REC-segment, with the reward).
         if self.control.wants_step_feedback()

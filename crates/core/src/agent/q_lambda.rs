@@ -283,11 +283,21 @@ impl QLambda {
             // pair is credited with its own α.
             let row = zero_other_traces.then(|| t.state * n..(t.state + 1) * n);
             let q = &mut self.q;
-            self.traces.decay_replace_credit(gamma * lambda, trace_threshold, pair, alpha, row, |p, alpha_p, trace| {
-                let change = alpha_p * td_error * trace;
-                q[p] += change;
-                on_update(p / actions, change);
-            });
+            // The credit is inlined into each copy of the pass: out of line
+            // VDBE's Eq. 7 (an exp) costs a call per traced pair.
+            self.traces.decay_replace_credit(
+                gamma * lambda,
+                trace_threshold,
+                pair,
+                alpha,
+                row,
+                #[inline(always)]
+                |p, alpha_p, trace| {
+                    let change = alpha_p * td_error * trace;
+                    q[p] += change;
+                    on_update(p / actions, change);
+                },
+            );
         } else {
             // A1:29-30 — exploratory action: one-step backup, traces cut.
             let change = alpha * td_error;
