@@ -500,7 +500,8 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     /// agent's stored count (the run loops checked that they agree): for a
     /// task whose action set is fixed that is a constant, so this loop is
     /// compiled for it, every scan over a row unrolled and without bounds
-    /// checks. Tasks whose action count is a setting keep the general loop.
+    /// checks. Tasks whose action count is known only at run time (the
+    /// toy-text tables, a configured two-goal car) run it with that width.
     #[inline(always)]
     fn step<E: Environment, R: Rng + ?Sized>(&mut self, env: &mut E, state: usize, rng: &mut R) -> Step {
         let actions = env.num_actions();
