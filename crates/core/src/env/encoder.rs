@@ -92,13 +92,12 @@ pub enum GridError {
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct GridEncoder {
-    lows: Vec<f64>,
-    highs: Vec<f64>,
     bins: Vec<usize>,
     num_states: usize,
     /// Every dimension's edges 0..=bins, one dimension after the other
     /// ([`edge`](Self::edge)), computed once: [`bin`](Self::bin) compares
-    /// with them on every step.
+    /// with them on every step. Edge 0 is the dimension's low, edge `bins`
+    /// its high.
     edges: Vec<f64>,
     /// Where each dimension's edges start in `edges`.
     edge_starts: Vec<usize>,
@@ -143,8 +142,7 @@ impl GridEncoder {
             edges.extend((0..=n).map(|k| edge_of(low, high, n, k)));
         }
         let scales = lows.iter().zip(highs).zip(bins).map(|((&low, &high), &n)| n as f64 / (high - low)).collect();
-        let (lows, highs, bins) = (lows.to_vec(), highs.to_vec(), bins.to_vec());
-        Ok(Self { lows, highs, bins, num_states, edges, edge_starts, scales })
+        Ok(Self { bins: bins.to_vec(), num_states, edges, edge_starts, scales })
     }
 
     /// The grid with `bins` over `env`'s
@@ -225,15 +223,15 @@ impl GridEncoder {
     pub fn bin(&self, dim: usize, value: f64) -> usize {
         assert!(!value.is_nan(), "grid: NaN in dimension {dim}");
         let n = self.bins[dim];
-        let (low, high) = (self.lows[dim], self.highs[dim]);
+        // The dimension's edges 0..=n, from its low to its high.
+        let edges = &self.edges[self.edge_starts[dim]..][..=n];
+        let (low, high) = (edges[0], edges[n]);
         if value <= low {
             return 0;
         }
         if value >= high {
             return n - 1;
         }
-        // The dimension's edges 0..=n.
-        let edges = &self.edges[self.edge_starts[dim]..][..=n];
         // The arithmetic guess can be one off next to an edge; settle it
         // against the edges themselves, so the documented rule holds exactly
         // (and the bin does not depend on how the guess was rounded).
