@@ -181,7 +181,8 @@ fn exp_reduced(x: f64) -> (f64, u64, u64) {
     (tmp, sbits, ki)
 }
 
-/// [`exp`] for |x| < 2^-54, |x| >= 512, infinities and NaN.
+/// [`exp`] for |x| < 2^-54, −1024 < x <= −512, x >= 512, +inf and NaN
+/// ([`exp`] itself answers x <= −1024, −inf included).
 #[cold]
 #[inline(never)]
 fn exp_special(x: f64) -> f64 {
@@ -192,13 +193,8 @@ fn exp_special(x: f64) -> f64 {
         return 1.0 + x;
     }
     if abstop >= EXP_TOP_1024 {
-        if x == f64::NEG_INFINITY {
-            return 0.0;
-        }
-        if abstop == 0x7ff {
-            return 1.0 + x; // NaN, or +inf
-        }
-        return if x < 0.0 { 0.0 } else { f64::INFINITY };
+        // x >= 1024 overflows; NaN stays NaN and +inf is +inf.
+        return if abstop == 0x7ff { 1.0 + x } else { f64::INFINITY };
     }
     // 512 <= |x| < 1024: 2^(k/128) may be outside the normal range.
     let (tmp, sbits, ki) = exp_reduced(x);
