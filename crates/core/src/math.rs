@@ -147,9 +147,10 @@ pub fn exp(x: f64) -> f64 {
     // One unsigned comparison sends |x| < 2^-54, |x| >= 512, infinities and NaN
     // to the cold path.
     if abstop.wrapping_sub(EXP_TOP_TINY) >= EXP_TOP_512 - EXP_TOP_TINY {
-        // e^x rounds to 0 for x ≤ −1024 (−∞ too): Boltzmann weights at a
-        // small temperature are often there, so this case skips the call.
-        if x <= -1024.0 {
+        // e^x rounds to 0 for x ≤ −746 (−∞ too): e^−746 < 2^−1076, under
+        // half the least subnormal. Boltzmann weights at a small temperature
+        // are often there, so this case skips the call.
+        if x <= -746.0 {
             return 0.0;
         }
         return exp_special(x);
@@ -181,8 +182,8 @@ fn exp_reduced(x: f64) -> (f64, u64, u64) {
     (tmp, sbits, ki)
 }
 
-/// [`exp`] for |x| < 2^-54, −1024 < x <= −512, x >= 512, +inf and NaN
-/// ([`exp`] itself answers x <= −1024, −inf included).
+/// [`exp`] for |x| < 2^-54, −746 < x <= −512, x >= 512, +inf and NaN
+/// ([`exp`] itself answers x <= −746, −inf included).
 #[cold]
 #[inline(never)]
 fn exp_special(x: f64) -> f64 {
