@@ -9,14 +9,15 @@ use crate::math::exp;
 /// Draws a random number only when there is a tie.
 #[inline(always)]
 pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
-    // One pass with selects, no branch per value (a data-dependent branch
-    // here mispredicts): the best value, its first action, how many tie.
-    let (mut best, mut first, mut ties) = (f64::NEG_INFINITY, 0, 0);
-    for (a, &q) in values.iter().enumerate() {
-        let (better, tie) = (q > best, q == best);
-        ties = if better { 1 } else { ties + usize::from(tie) };
-        first = if better { a } else { first };
-        best = if better { q } else { best };
+    // The best value, then its first action and how many tie, with selects
+    // and no branch per value (a data-dependent branch here mispredicts).
+    // Scanned backwards, the last tie seen is the first action.
+    let best = crate::agent::max_value(values);
+    let (mut first, mut ties) = (0, 0);
+    for (a, &q) in values.iter().enumerate().rev() {
+        let tie = q == best;
+        ties += usize::from(tie);
+        first = if tie { a } else { first };
     }
     // No tie; or no value compares at all (every one NaN): then action 0, and
     // the run's finiteness check reports the NaN rather than a panic here.
