@@ -408,7 +408,8 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         let states = self.agent.num_states();
         assert!(state < states, "state {state} of a learner for {states} states");
         let parameters = self.parameters(state, rng);
-        let action = self.select(state, self.agent.num_actions(), &parameters, rng);
+        // SAFETY: the state is checked just now; the width is the agent's.
+        let action = unsafe { self.select(state, self.agent.num_actions(), &parameters, rng) };
         self.in_progress = Some((state, parameters));
         action
     }
@@ -431,7 +432,9 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         assert_eq!(transition.state, state, "the transition must start in the state act was called with");
         let states = self.agent.num_states();
         assert!(transition.next_state < states, "successor {} of a learner for {states} states", transition.next_state);
-        self.update(transition, self.agent.num_actions(), &parameters);
+        // SAFETY: the state is act's, checked there, the successor is
+        // checked just now; the width is the agent's.
+        unsafe { self.update(transition, self.agent.num_actions(), &parameters) };
     }
 
     /// A1:5-6 — this step's parameters: the exploration parameter (Eq. 8
@@ -446,15 +449,22 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
 
     /// A1:7-11 — the policy's action in `state`, from a row of `actions`
     /// values (the agent's number of actions; see [`step`](Self::step)).
+    ///
+    /// # Safety
+    ///
+    /// `state` is one of the agent's and `actions` its number of actions
+    /// ([`QLambda::row_unchecked`]).
     #[inline(always)]
-    fn select<R: Rng + ?Sized>(
+    unsafe fn select<R: Rng + ?Sized>(
         &mut self,
         state: usize,
         actions: usize,
         parameters: &StepParameters,
         rng: &mut R,
     ) -> usize {
-        self.policy.select(self.agent.row(state, actions), state, parameters.exploration, rng)
+        // SAFETY: the caller's promise.
+        let values = unsafe { self.agent.row_unchecked(state, actions) };
+        self.policy.select(values, state, parameters.exploration, rng)
     }
 
     /// A1:14-36 for `t` with this step's `parameters`, on rows of `actions`
@@ -464,28 +474,38 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     /// pass: the step loop then compiles as one function, as it did before
     /// `step` was split into act and learn (out of line it costs about 4%
     /// more instructions per step).
+    ///
+    /// # Safety
+    ///
+    /// Both states of `t` are the agent's and `actions` is its number of
+    /// actions ([`QLambda::learn_unchecked`]).
     #[inline(always)]
-    fn update(&mut self, t: &Transition, actions: usize, parameters: &StepParameters) {
+    unsafe fn update(&mut self, t: &Transition, actions: usize, parameters: &StepParameters) {
         // A1:14-31 — Q(λ) update with the step's λ and α; VDBE adapts ε(s_e)
         // from each change with the step's φ (Eq. 7).
         let StepParameters { exploration, lambda, alpha } = *parameters;
         let policy = &mut self.policy;
         let width = NonZeroUsize::new(actions).expect("a learner has at least one action");
-        self.agent.learn_in_rows(
-            t,
-            width,
-            lambda,
-            alpha,
-            #[inline(always)]
-            |s_e, change| policy.observe_value_change(s_e, change, exploration),
-        );
+        // SAFETY: the caller's promise.
+        unsafe {
+            self.agent.learn_unchecked(
+                t,
+                width,
+                lambda,
+                alpha,
+                #[inline(always)]
+                |s_e, change| policy.observe_value_change(s_e, change, exploration),
+            )
+        };
         // A1:32-36 — local REC, with ρ from the updated values (and
         // REC-segment, with the reward).
         if self.control.wants_step_feedback()
             || self.lambda_control.wants_step_feedback()
             || self.alpha_control.wants_step_feedback()
         {
-            let next_value = (!t.terminal).then(|| max_value(self.agent.row(t.next_state, actions)));
+            // SAFETY: the caller's promise.
+            let next_row = unsafe { self.agent.row_unchecked(t.next_state, actions) };
+            let next_value = (!t.terminal).then(|| max_value(next_row));
             let feedback = StepFeedback { reward: t.reward, next_value, gamma: self.agent.params().gamma };
             self.control.observe_step(t.state, &feedback);
             self.lambda_control.observe_step(t.state, &feedback);
@@ -494,27 +514,70 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     }
 
     /// One pass through Algorithm 1's loop body (lines 5-36) from `state`:
-    /// act, the environment's step, learn.
+    /// act, the environment's step, learn, on rows of `actions` values.
     ///
-    /// The rows of Q have the width `env.num_actions()` here, not the
-    /// agent's stored count (the run loops checked that they agree): for a
-    /// task whose action set is fixed that is a constant, so this loop is
-    /// compiled for it, every scan over a row unrolled and without bounds
-    /// checks. Tasks whose action count is known only at run time (the
-    /// toy-text tables, a configured two-goal car) run it with that width.
+    /// `actions` is the environment's `num_actions()`, read once by
+    /// [`begin_run`](Self::begin_run), not the agent's stored count: for a
+    /// task whose action set is fixed it is a constant, so this loop is
+    /// compiled for it, every scan over a row unrolled. Tasks whose action
+    /// count is known only at run time (the toy-text tables, a configured
+    /// two-goal car) run it with that width. No row read costs a bounds
+    /// check: each state is checked once, when the environment gives it.
+    ///
+    /// # Safety
+    ///
+    /// `state` is one of the agent's states and `actions` its number of
+    /// actions. The successor returned is then one of its states too.
     #[inline(always)]
-    fn step<E: Environment, R: Rng + ?Sized>(&mut self, env: &mut E, state: usize, rng: &mut R) -> Step {
-        let actions = env.num_actions();
+    unsafe fn step<E: Environment, R: Rng + ?Sized>(
+        &mut self,
+        env: &mut E,
+        state: usize,
+        actions: usize,
+        rng: &mut R,
+    ) -> Step {
         // A1:5-11
         let parameters = self.parameters(state, rng);
-        let action = self.select(state, actions, &parameters, rng);
+        // SAFETY: the caller's promise.
+        let action = unsafe { self.select(state, actions, &parameters, rng) };
         // A1:12-13
         let step = env.step(action, rng);
+        self.check_state(step.state);
         // A1:14-36
         let transition =
             Transition { state, action, reward: step.reward, next_state: step.state, terminal: step.terminal };
-        self.update(&transition, actions, &parameters);
+        // SAFETY: `state` by the caller's promise, the successor checked
+        // just now.
+        unsafe { self.update(&transition, actions, &parameters) };
         step
+    }
+
+    /// Panics unless `state`, which the environment gave, is one of the
+    /// agent's (and so of the environment's, [`check_env`](Self::check_env)).
+    #[inline(always)]
+    fn check_state(&self, state: usize) {
+        // (A constant message: a formatted one grows the step loop.)
+        assert!(state < self.agent.num_states(), "the environment gave a state outside its num_states()");
+    }
+
+    /// The start of a run: checks the environment's sizes
+    /// ([`check_env`](Self::check_env)), resets it and begins an episode.
+    /// Returns the start state and the row width of the run's steps, both
+    /// checked against the agent.
+    fn begin_run<E: Environment, R: Rng + ?Sized>(
+        &mut self,
+        env: &mut E,
+        rng: &mut R,
+    ) -> Result<(usize, usize), LearnerError> {
+        self.check_env(env)?;
+        // Read once and checked: an environment whose count changed since
+        // `check_env` read it must not widen the rows.
+        let actions = env.num_actions();
+        assert_eq!(actions, self.agent.num_actions(), "the environment's num_actions() changed during the run");
+        let state = env.reset(rng);
+        self.check_state(state);
+        self.begin_episode(rng);
+        Ok((state, actions))
     }
 
     /// A continuing task for `steps` steps from the environment's start
@@ -540,11 +603,11 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         rng: &mut R,
         mut on_step: impl FnMut(u64, f64, &Self),
     ) -> Result<(), LearnerError> {
-        self.check_env(env)?;
-        let mut state = env.reset(rng);
-        self.begin_episode(rng);
+        let (mut state, actions) = self.begin_run(env, rng)?;
         for t in 0..steps {
-            let step = self.step(env, state, rng);
+            // SAFETY: the start state and the width are checked by
+            // `begin_run`, every later state by the step that returned it.
+            let step = unsafe { self.step(env, state, actions, rng) };
             on_step(t, step.reward, self);
             state = step.state;
         }
@@ -559,12 +622,11 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         max_steps: u64,
         rng: &mut R,
     ) -> Result<Episode, LearnerError> {
-        self.check_env(env)?;
-        let mut state = env.reset(rng);
-        self.begin_episode(rng);
+        let (mut state, actions) = self.begin_run(env, rng)?;
         let mut episode = Episode { episode_return: 0.0, length: 0, end: EpisodeEnd::StepLimit };
         while episode.length < max_steps {
-            let step = self.step(env, state, rng);
+            // SAFETY: as in `run_continuing_observed`.
+            let step = unsafe { self.step(env, state, actions, rng) };
             episode.episode_return += step.reward;
             episode.length += 1;
             if step.terminal {

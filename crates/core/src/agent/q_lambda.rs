@@ -173,11 +173,33 @@ impl QLambda {
     /// `num_actions()`, a constant for tasks with a fixed action set, so
     /// the row and every scan over it compile for that width (unrolled,
     /// without bounds checks).
+    ///
+    /// # Panics
+    ///
+    /// If `state` is not one of the table's, or `actions` is not its width.
     #[inline(always)]
     pub(crate) fn row(&self, state: usize, actions: usize) -> &[f64] {
-        debug_assert_eq!(actions, self.num_actions.get(), "the row width is the table's");
+        assert!(state < self.num_states, "state {state} of a table of {} states", self.num_states);
+        assert_eq!(actions, self.num_actions.get(), "the row width is the table's");
+        // SAFETY: both checked just now.
+        unsafe { self.row_unchecked(state, actions) }
+    }
+
+    /// [`row`](Self::row) without its checks: the step loop checks each
+    /// state once, when the environment gives it, and the width once per
+    /// run, so that the four rows a step reads cost no bounds checks.
+    ///
+    /// # Safety
+    ///
+    /// `state < num_states()` and `actions == num_actions()`: the table has
+    /// `num_states · num_actions` values (fixed by [`new`](Self::new)).
+    #[inline(always)]
+    pub(crate) unsafe fn row_unchecked(&self, state: usize, actions: usize) -> &[f64] {
+        debug_assert!(state < self.num_states && actions == self.num_actions.get(), "a row of the table");
         let start = state * actions;
-        &self.q[start..start + actions]
+        // SAFETY: start + actions ≤ num_states · num_actions = q.len() by the
+        // caller's promise.
+        unsafe { self.q.get_unchecked(start..start + actions) }
     }
 
     /// `Q(s, a)`.
@@ -206,14 +228,12 @@ impl QLambda {
     /// performance measure ρ (A1:33) after it. For ρ we follow A1:33, which
     /// has the discount γ; the paper's Eq. 11 omits it (`ρ = r + max_b
     /// Q(s',b)`). With γ = 1 the two agree (docs/MODEL.md §3).
+    ///
+    /// # Panics
+    ///
+    /// If `next_state` is not one of the table's.
     pub fn target(&self, reward: f64, next_state: usize, terminal: bool) -> f64 {
-        self.target_in_rows(reward, next_state, terminal, self.num_actions.get())
-    }
-
-    /// [`target`](Self::target) with rows of width `actions` (see [`row`](Self::row)).
-    #[inline(always)]
-    fn target_in_rows(&self, reward: f64, next_state: usize, terminal: bool, actions: usize) -> f64 {
-        if terminal { reward } else { reward + self.params.gamma * max_value(self.row(next_state, actions)) }
+        if terminal { reward } else { reward + self.params.gamma * self.max_value(next_state) }
     }
 
     /// Clears the trace list: call at the start of every episode (docs/MODEL.md §1.6).
@@ -244,14 +264,23 @@ impl QLambda {
     /// If a state or the action of `t` is outside the table.
     #[inline]
     pub fn learn(&mut self, t: &Transition, lambda: f64, alpha: f64, on_update: impl FnMut(usize, f64)) -> f64 {
-        self.learn_in_rows(t, self.num_actions, lambda, alpha, on_update)
+        let states = self.num_states;
+        assert!(t.state < states && t.next_state < states, "the transition's states are not the table's");
+        // SAFETY: both states checked just now; the width is the table's.
+        unsafe { self.learn_unchecked(t, self.num_actions, lambda, alpha, on_update) }
     }
 
-    /// [`learn`](Self::learn) with rows of width `actions`, which must be
-    /// the table's number of actions (see [`row`](Self::row)).
+    /// [`learn`](Self::learn) with rows of width `actions`, without
+    /// checking the states (see [`row_unchecked`](Self::row_unchecked)).
+    /// The action is checked: it comes from a policy.
+    ///
+    /// # Safety
+    ///
+    /// `t.state` and `t.next_state` are below `num_states()`, and `actions`
+    /// is `num_actions()`.
     // Inlined into the learner's step loop (see `Learner::update`).
     #[inline(always)]
-    pub(crate) fn learn_in_rows(
+    pub(crate) unsafe fn learn_unchecked(
         &mut self,
         t: &Transition,
         actions: NonZeroUsize,
@@ -260,6 +289,7 @@ impl QLambda {
         mut on_update: impl FnMut(usize, f64),
     ) -> f64 {
         debug_assert!((0.0..=1.0).contains(&lambda) && alpha > 0.0 && alpha <= 1.0, "λ = {lambda}, α = {alpha}");
+        debug_assert!(t.state.max(t.next_state) < self.num_states, "the transition's states");
         debug_assert_eq!(actions, self.num_actions, "the row width is the table's");
         let QLambdaParams { gamma, trace_threshold, zero_other_traces, .. } = self.params;
         // Non-zero, so `p / actions` cannot panic and is compiled away when
@@ -269,12 +299,19 @@ impl QLambda {
         // (A constant message: a formatted one grows the step loop.)
         assert!(t.action < n, "the transition's action is not one of the table's actions");
         let pair = t.state * n + t.action;
+        // SAFETY (the rows here, and `pair` and the traced pairs below): the
+        // caller's states are rows of the table and the action is checked
+        // above, so `pair` is in the table; every pair on the trace list was
+        // such a `pair` when it was listed, and only this function lists.
+        let (row, next_row) = unsafe { (self.row_unchecked(t.state, n), self.row_unchecked(t.next_state, n)) };
+        let value = row[t.action];
 
         // A1:15 — Δ ← r + γ·max_b Q(s',b) − Q(s,a)
-        let td_error = self.target_in_rows(t.reward, t.next_state, t.terminal, n) - self.q[pair];
+        let target = if t.terminal { t.reward } else { t.reward + gamma * max_value(next_row) };
+        let td_error = target - value;
 
         // A1:18-19 — greedy test on the values before this update; ties count.
-        let greedy = self.q[pair] == max_value(self.row(t.state, n));
+        let greedy = value == max_value(row);
 
         if greedy {
             // A1:17 and A1:20-27 in one pass — the earlier traces decay by
@@ -294,14 +331,16 @@ impl QLambda {
                 #[inline(always)]
                 |p, alpha_p, trace| {
                     let change = alpha_p * td_error * trace;
-                    q[p] += change;
+                    // SAFETY: a listed pair (see above).
+                    unsafe { *q.get_unchecked_mut(p) += change };
                     on_update(p / actions, change);
                 },
             );
         } else {
             // A1:29-30 — exploratory action: one-step backup, traces cut.
             let change = alpha * td_error;
-            self.q[pair] += change;
+            // SAFETY: see above.
+            unsafe { *self.q.get_unchecked_mut(pair) += change };
             on_update(t.state, change);
             self.traces.clear();
         }
