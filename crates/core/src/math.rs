@@ -125,6 +125,11 @@ const EXP_TOP_TINY: u32 = 0x3c9;
 const EXP_TOP_512: u32 = 0x408;
 const EXP_TOP_1024: u32 = 0x409;
 
+/// [`exp`] is +0 at and below this argument: e^−746 < 2^−1076, under half
+/// the least subnormal. A caller that often asks below it (Boltzmann weights
+/// at a small temperature) tests it first and skips the call.
+pub const EXP_ZERO: f64 = -746.0;
+
 /// e^x, within 0.511 ulp of the exact value (0.507 measured), with the same bits on every target.
 ///
 /// The algorithm is ARM optimized-routines' `exp` (also glibc's and musl's),
@@ -147,10 +152,8 @@ pub fn exp(x: f64) -> f64 {
     // One unsigned comparison sends |x| < 2^-54, |x| >= 512, infinities and NaN
     // to the cold path.
     if abstop.wrapping_sub(EXP_TOP_TINY) >= EXP_TOP_512 - EXP_TOP_TINY {
-        // e^x rounds to 0 for x ≤ −746 (−∞ too): e^−746 < 2^−1076, under
-        // half the least subnormal. Boltzmann weights at a small temperature
-        // are often there, so this case skips the call.
-        if x <= -746.0 {
+        // Not to the cold path for x ≤ EXP_ZERO (−∞ too): 0.
+        if x <= EXP_ZERO {
             return 0.0;
         }
         return exp_special(x);

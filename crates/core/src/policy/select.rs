@@ -3,7 +3,7 @@
 
 use rand::{Rng, RngExt};
 
-use crate::math::exp;
+use crate::math::{EXP_ZERO, exp};
 
 /// A greedy action, ties broken uniformly at random among `A*(s)` (Eq. 4).
 /// Draws a random number only when there is a tie.
@@ -36,8 +36,16 @@ pub(super) fn boltzmann_weights(values: &[f64], temperature: f64, weights: &mut 
     let best = crate::agent::max_value(values);
     let mut sum = 0.0;
     for (w, &q) in weights.iter_mut().zip(values) {
-        // exp(0) = 1 exactly: the greedy actions need no call to exp.
-        *w = if q == best { 1.0 } else { exp((q - best) / temperature) };
+        // exp(0) = 1 exactly: the greedy actions need no call to exp, and
+        // at a small temperature most others underflow to exp's 0.
+        let x = (q - best) / temperature;
+        *w = if q == best {
+            1.0
+        } else if x <= EXP_ZERO {
+            0.0
+        } else {
+            exp(x)
+        };
         sum += *w;
     }
     sum
@@ -65,7 +73,8 @@ pub(super) fn scaled_boltzmann_weights(values: &[f64], temperature: f64, weights
             1.0
         } else {
             let scaled = 2.0 * (half - worst) / range - 1.0;
-            exp((scaled - 1.0) / temperature)
+            let x = (scaled - 1.0) / temperature;
+            if x <= EXP_ZERO { 0.0 } else { exp(x) }
         };
         sum += *w;
     }
