@@ -556,6 +556,112 @@ fn learn_with_an_action_the_agent_does_not_have_panics() {
     agent.learn(&tr(0, 4, 1.0, 1, false), 0.9, 0.5, |_, _| {});
 }
 
+/// An environment that breaks its own contract: it reports 4 states and
+/// 2 actions, but its reset or its step can give state 4, and it can
+/// report 3 actions from its second call of `num_actions` on. The step
+/// loop reads its rows of Q unchecked, trusting each state it checked once:
+/// each of these must be a panic there, not a read outside the table.
+struct Liar {
+    bad_reset: bool,
+    bad_step: bool,
+    growing_actions: bool,
+    calls: std::cell::Cell<u32>,
+}
+
+impl Liar {
+    fn new() -> Self {
+        Self { bad_reset: false, bad_step: false, growing_actions: false, calls: std::cell::Cell::new(0) }
+    }
+}
+
+impl Environment for Liar {
+    fn num_states(&self) -> usize {
+        4
+    }
+    fn num_actions(&self) -> usize {
+        self.calls.set(self.calls.get() + 1);
+        if self.growing_actions && self.calls.get() > 1 { 3 } else { 2 }
+    }
+    fn reset<R: Rng + ?Sized>(&mut self, _rng: &mut R) -> usize {
+        if self.bad_reset { 4 } else { 0 }
+    }
+    fn step<R: Rng + ?Sized>(&mut self, _action: usize, _rng: &mut R) -> Step {
+        Step { state: if self.bad_step { 4 } else { 1 }, reward: 1.0, terminal: false }
+    }
+}
+
+fn liar_learner() -> Learner<EpsilonGreedy, Fixed> {
+    Learner::new(QLambda::new(4, 2, robot_params()).unwrap(), EpsilonGreedy::new(2), Fixed::new(0.1)).unwrap()
+}
+
+#[test]
+fn a_well_behaved_liar_runs() {
+    // The control of the panics below: the same environment, honest.
+    let mut env = Liar::new();
+    liar_learner().run_continuing(&mut env, 10, &mut run_rng(1, 0, 0), |_, _| {}).unwrap();
+    assert_eq!(liar_learner().run_episode(&mut Liar::new(), 10, &mut run_rng(1, 0, 0)).unwrap().length, 10);
+}
+
+#[test]
+#[should_panic(expected = "the environment gave a state outside its num_states()")]
+fn a_reset_outside_the_states_panics() {
+    let mut env = Liar { bad_reset: true, ..Liar::new() };
+    liar_learner().run_episode(&mut env, 10, &mut run_rng(1, 0, 0)).unwrap();
+}
+
+#[test]
+#[should_panic(expected = "the environment gave a state outside its num_states()")]
+fn a_successor_outside_the_states_panics() {
+    let mut env = Liar { bad_step: true, ..Liar::new() };
+    liar_learner().run_continuing(&mut env, 10, &mut run_rng(1, 0, 0), |_, _| {}).unwrap();
+}
+
+#[test]
+#[should_panic(expected = "the environment's num_actions() changed during the run")]
+fn an_action_count_that_changes_after_the_check_panics() {
+    // `check_env` reads 2 and agrees; the row width read next is 3.
+    let mut env = Liar { growing_actions: true, ..Liar::new() };
+    liar_learner().run_continuing(&mut env, 10, &mut run_rng(1, 0, 0), |_, _| {}).unwrap();
+}
+
+/// A policy that answers an action the table does not have.
+#[derive(Debug, Clone)]
+struct Beyond;
+
+impl Policy for Beyond {
+    type Scale = LinearScale;
+    fn num_actions(&self) -> usize {
+        2
+    }
+    fn select<R: Rng + ?Sized>(&mut self, _values: &[f64], _state: usize, _parameter: f64, _rng: &mut R) -> usize {
+        2
+    }
+    fn probabilities(&self, _values: &[f64], _state: usize, _parameter: f64, out: &mut [f64]) {
+        out.fill(0.5);
+    }
+}
+
+#[test]
+#[should_panic(expected = "the transition's action is not one of the table's actions")]
+fn a_policy_action_outside_the_row_panics() {
+    let agent = QLambda::new(4, 2, robot_params()).unwrap();
+    let mut learner = Learner::new(agent, Beyond, Fixed::new(0.1)).unwrap();
+    learner.run_continuing(&mut Liar::new(), 10, &mut run_rng(1, 0, 0), |_, _| {}).unwrap();
+}
+
+#[test]
+#[should_panic(expected = "the transition's states are not the table's")]
+fn learning_a_successor_outside_the_table_panics() {
+    // Successor 25 of a 25-state table: its row would be past the table.
+    robot_agent(25).learn(&tr(0, 1, 1.0, 25, false), 0.9, 0.5, |_, _| {});
+}
+
+#[test]
+#[should_panic(expected = "state 25 of a table of 25 states")]
+fn a_target_from_outside_the_table_panics() {
+    robot_agent(25).target(1.0, 25, false);
+}
+
 // ---------------------------------------------------------------------------
 // Property: act/learn is run_continuing, bit for bit
 // ---------------------------------------------------------------------------
