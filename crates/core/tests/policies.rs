@@ -269,6 +269,30 @@ fn is_greedy(values: &[f64], a: usize) -> bool {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
+    /// ε-Greedy's draws are `random_range`'s, as they were before it called
+    /// the sampler directly: ξ, then `random_range(0..n)` when exploring
+    /// (ε = 1), or `random_range(0..ties)` among the greedy actions (ε = 0).
+    #[test]
+    fn epsilon_greedy_draws_are_random_ranges(n in 1usize..40, ties in 1usize..40, seed in any::<u64>()) {
+        use rand::RngExt;
+        let ties = ties.min(n);
+        // The last `ties` actions share the best value.
+        let values: Vec<f64> = (0..n).map(|a| if a + ties >= n { 1.0 } else { 0.0 }).collect();
+        let mut policy = EpsilonGreedy::new(n);
+
+        let (mut rng, mut reference) = (run_rng(seed, 0, 0), run_rng(seed, 0, 0));
+        let explored = policy.select(&values, 0, 1.0, &mut rng);
+        let _xi: f64 = reference.random();
+        prop_assert_eq!(explored, reference.random_range(0..n));
+        prop_assert_eq!(rng.clone(), reference.clone(), "the same draws when exploring");
+
+        let greedy = policy.select(&values, 0, 0.0, &mut rng);
+        let _xi: f64 = reference.random();
+        let k = if ties > 1 { reference.random_range(0..ties) } else { 0 };
+        prop_assert_eq!(greedy, n - ties + k);
+        prop_assert_eq!(rng, reference, "the same draws when greedy");
+    }
+
     #[test]
     fn probabilities_are_a_distribution_and_select_is_in_range(
         values in q_vector(),

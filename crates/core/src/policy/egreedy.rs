@@ -38,7 +38,11 @@ impl Policy for EpsilonGreedy {
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], _state: usize, epsilon: f64, rng: &mut R) -> usize {
         // A1:5-11 — explore iff ξ < ε. (`values` has the policy's
         // `num_actions` values: the learner checked that they agree.)
-        if rng.random::<f64>() < epsilon { rng.random_range(0..values.len()) } else { select::greedy(values, rng) }
+        if rng.random::<f64>() < epsilon {
+            select::uniform_below(values.len(), rng)
+        } else {
+            select::greedy(values, rng)
+        }
     }
 
     fn probabilities(&self, values: &[f64], _state: usize, epsilon: f64, out: &mut [f64]) {

@@ -1,6 +1,7 @@
 //! Sampling helpers shared by the policies. None of them allocates: weights go
 //! into a scratch buffer the policy owns.
 
+use rand::distr::uniform::{SampleUniform, UniformSampler};
 use rand::{Rng, RngExt};
 
 use crate::math::{EXP_ZERO, exp};
@@ -24,8 +25,19 @@ pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
     if ties <= 1 {
         return first;
     }
-    let k = rng.random_range(0..ties);
+    let k = uniform_below(ties, rng);
     values.iter().enumerate().filter(|&(_, &q)| q == best).nth(k).map(|(a, _)| a).expect("k < ties")
+}
+
+/// A uniform draw from `0..n`, `n ≥ 1`: the draws of `rng.random_range(0..n)`.
+///
+/// It calls `random_range`'s own sampler directly, which is inlined, where
+/// `random_range` may be a call: a call that takes the generator's address
+/// keeps its state out of registers for the whole step loop (about 15
+/// instructions a step on the robot).
+#[inline(always)]
+pub(super) fn uniform_below<R: Rng + ?Sized>(n: usize, rng: &mut R) -> usize {
+    <usize as SampleUniform>::Sampler::sample_single(0, n, rng).expect("a policy has at least one action")
 }
 
 /// Boltzmann weights `exp((Q(s,a) − max Q)/τ)` (Eq. 5, shifted by the max so
