@@ -266,6 +266,25 @@ fn is_greedy(values: &[f64], a: usize) -> bool {
     values[a] == m
 }
 
+/// A row with no value to compare (every one NaN, which the run's
+/// finiteness check then reports) gives action 0 and draws no tie-break;
+/// so does a NaN beside a best value, which it cannot tie.
+#[test]
+fn greedy_ignores_nan_values() {
+    use rand::RngExt;
+    let mut policy = EpsilonGreedy::new(70);
+    for (values, want) in [
+        (vec![f64::NAN; 3], 0),
+        (vec![f64::NAN, 2.0, f64::NAN], 1),
+        ((0..70).map(|a| if a == 67 { 1.0 } else { f64::NAN }).collect(), 67),
+    ] {
+        let (mut rng, mut reference) = (run_rng(7, 0, 0), run_rng(7, 0, 0));
+        assert_eq!(policy.select(&values, 0, 0.0, &mut rng), want, "{values:?}");
+        let _xi: f64 = reference.random();
+        assert_eq!(rng, reference, "only ξ is drawn");
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
@@ -273,7 +292,7 @@ proptest! {
     /// the sampler directly: ξ, then `random_range(0..n)` when exploring
     /// (ε = 1), or `random_range(0..ties)` among the greedy actions (ε = 0).
     #[test]
-    fn epsilon_greedy_draws_are_random_ranges(n in 1usize..40, ties in 1usize..40, seed in any::<u64>()) {
+    fn epsilon_greedy_draws_are_random_ranges(n in 1usize..100, ties in 1usize..100, seed in any::<u64>()) {
         use rand::RngExt;
         let ties = ties.min(n);
         // The last `ties` actions share the best value.

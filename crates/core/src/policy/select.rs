@@ -10,23 +10,29 @@ use crate::math::{EXP_ZERO, exp};
 /// Draws a random number only when there is a tie.
 #[inline(always)]
 pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
-    // The best value, then its first action and how many tie, with selects
-    // and no branch per value (a data-dependent branch here mispredicts).
-    // Scanned backwards, the last tie seen is the first action.
     let best = crate::agent::max_value(values);
-    let (mut first, mut ties) = (0, 0);
-    for (a, &q) in values.iter().enumerate().rev() {
-        let tie = q == best;
-        ties += usize::from(tie);
-        first = if tie { a } else { first };
+    // Up to 64 actions, one bit per action whose value is the best, set
+    // without a branch (a data-dependent branch here mispredicts): a single
+    // bit is the greedy action.
+    if values.len() <= 64 {
+        let ties = values.iter().enumerate().fold(0u64, |ties, (a, &q)| ties | (u64::from(q == best) << a));
+        if ties.is_power_of_two() {
+            return ties.trailing_zeros() as usize;
+        }
     }
-    // No tie; or no value compares at all (every one NaN): then action 0, and
-    // the run's finiteness check reports the NaN rather than a panic here.
-    if ties <= 1 {
-        return first;
-    }
-    let k = uniform_below(ties, rng);
-    values.iter().enumerate().filter(|&(_, &q)| q == best).nth(k).map(|(a, _)| a).expect("k < ties")
+    tie_break(values, best, rng)
+}
+
+/// [`greedy`] when its bits did not give the action: a tie, more than 64
+/// actions, or no value equal to `best` (every one NaN: then action 0, and
+/// the run's finiteness check reports the NaN rather than a panic here).
+// Inlined: a call would take the generator's address (see `uniform_below`).
+#[inline(always)]
+fn tie_break<R: Rng + ?Sized>(values: &[f64], best: f64, rng: &mut R) -> usize {
+    let mut greedy = values.iter().enumerate().filter(|&(_, &q)| q == best).map(|(a, _)| a);
+    let ties = greedy.clone().count();
+    let k = if ties > 1 { uniform_below(ties, rng) } else { 0 };
+    greedy.nth(k).unwrap_or(0)
 }
 
 /// A uniform draw from `0..n`, `n ≥ 1`: the draws of `rng.random_range(0..n)`.
