@@ -46,6 +46,21 @@ pub(super) fn uniform_below<R: Rng + ?Sized>(n: usize, rng: &mut R) -> usize {
     <usize as SampleUniform>::Sampler::sample_single(0, n, rng).expect("a policy has at least one action")
 }
 
+/// Up to this many actions, Boltzmann weights go into an array on the stack
+/// (see [`scratch`]).
+pub(super) const SCRATCH: usize = 8;
+
+/// Room for `n` weights: the first `n` of `local` when they fit, else of the
+/// policy's own `buffer`. Inlined into the step loop with a constant `n`,
+/// the local array lives in registers: no weight is stored and read back
+/// (on the robot, about 13 instructions a Softmax step). Max-Boltzmann,
+/// which weighs only when it explores, measured worse with it (406 → 419)
+/// and keeps its buffer.
+#[inline(always)]
+pub(super) fn scratch<'a>(local: &'a mut [f64; SCRATCH], buffer: &'a mut [f64], n: usize) -> &'a mut [f64] {
+    if n <= SCRATCH { &mut local[..n] } else { &mut buffer[..n] }
+}
+
 /// Boltzmann weights `exp((Q(s,a) − max Q)/τ)` (Eq. 5, shifted by the max so
 /// no weight overflows and the greedy one is exactly 1). Returns their sum,
 /// which is ≥ 1 and finite for any finite values and τ > 0.

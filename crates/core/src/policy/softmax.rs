@@ -39,7 +39,8 @@ impl Policy for Softmax {
     // Inlined into the step loop, where `values.len()` is often a constant.
     #[inline(always)]
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], _state: usize, temperature: f64, rng: &mut R) -> usize {
-        let weights = &mut self.weights[..values.len()];
+        let mut local = [0.0; select::SCRATCH];
+        let weights = select::scratch(&mut local, &mut self.weights, values.len());
         let sum = select::boltzmann_weights(values, temperature, weights);
         select::sample(weights, sum, rng)
     }
