@@ -248,7 +248,7 @@ fn q_value() -> impl Strategy<Value = f64> {
 }
 
 fn q_vector() -> impl Strategy<Value = Vec<f64>> {
-    prop::collection::vec(q_value(), 1..8)
+    prop::collection::vec(q_value(), 1..12)
 }
 
 fn check_distribution(p: &[f64], what: &str) -> Result<(), TestCaseError> {
@@ -287,6 +287,31 @@ fn greedy_ignores_nan_values() {
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// Softmax's action is the walk of Eq. 5's weights with one uniform
+    /// draw, whether its weights fit the stack array (≤ 8 actions) or go
+    /// to its buffer.
+    #[test]
+    fn softmax_select_walks_the_weights(values in prop::collection::vec(q_value(), 1..20), log_tau in -3.0f64..=3.0, seed in any::<u64>()) {
+        use rand::RngExt;
+        let tau = log_tau.exp();
+        let best = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let weights: Vec<f64> = values.iter().map(|&q| if q == best { 1.0 } else { rec_lambda::math::exp((q - best) / tau) }).collect();
+        let sum: f64 = weights.iter().sum();
+        let mut reference = run_rng(seed, 0, 0);
+        let mut u = reference.random::<f64>() * sum;
+        let mut want = weights.iter().rposition(|&w| w > 0.0).unwrap();
+        for (a, &w) in weights.iter().enumerate() {
+            if u < w {
+                want = a;
+                break;
+            }
+            u -= w;
+        }
+        let mut rng = run_rng(seed, 0, 0);
+        prop_assert_eq!(Softmax::new(values.len()).select(&values, 0, tau, &mut rng), want);
+        prop_assert_eq!(rng, reference);
+    }
 
     /// ε-Greedy's draws are `random_range`'s, as they were before it called
     /// the sampler directly: ξ, then `random_range(0..n)` when exploring
