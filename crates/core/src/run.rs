@@ -432,8 +432,10 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         assert_eq!(transition.state, state, "the transition must start in the state act was called with");
         let states = self.agent.num_states();
         assert!(transition.next_state < states, "successor {} of a learner for {states} states", transition.next_state);
-        // SAFETY: the state is act's, checked there, the successor is
-        // checked just now; the width is the agent's.
+        // Checked again, not only by act: `agent` is a public field, and a
+        // smaller table may have been put there since.
+        assert!(state < states, "state {state} of a learner for {states} states");
+        // SAFETY: both states checked just now; the width is the agent's.
         unsafe { self.update(transition, self.agent.num_actions(), &parameters) };
     }
 

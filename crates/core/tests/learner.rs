@@ -650,6 +650,16 @@ fn a_policy_action_outside_the_row_panics() {
 }
 
 #[test]
+#[should_panic(expected = "state 20 of a learner for 10 states")]
+fn learn_after_a_smaller_agent_was_put_in_panics() {
+    // `agent` is a public field: act's state is checked again by learn.
+    let mut learner = Learner::new(robot_agent(25), EpsilonGreedy::new(4), Fixed::new(0.1)).unwrap();
+    let action = learner.act(20, &mut run_rng(1, 0, 0));
+    learner.agent = robot_agent(10);
+    learner.learn(&tr(20, action, 1.0, 3, false));
+}
+
+#[test]
 #[should_panic(expected = "the transition's states are not the table's")]
 fn learning_a_successor_outside_the_table_panics() {
     // Successor 25 of a 25-state table: its row would be past the table.
