@@ -164,30 +164,23 @@ impl QLambda {
     }
 
     /// `Q(s, ·)`, the values of every action in `state`.
-    pub fn values(&self, state: usize) -> &[f64] {
-        self.row(state, self.num_actions.get())
-    }
-
-    /// `Q(s, ·)` for a caller that knows the row width `actions` (the
-    /// number of actions) itself: the step loop passes its environment's
-    /// `num_actions()`, a constant for tasks with a fixed action set, so
-    /// the row and every scan over it compile for that width (unrolled,
-    /// without bounds checks).
     ///
     /// # Panics
     ///
-    /// If `state` is not one of the table's, or `actions` is not its width.
-    #[inline(always)]
-    pub(crate) fn row(&self, state: usize, actions: usize) -> &[f64] {
+    /// If `state` is not one of the table's.
+    pub fn values(&self, state: usize) -> &[f64] {
         assert!(state < self.num_states, "state {state} of a table of {} states", self.num_states);
-        assert_eq!(actions, self.num_actions.get(), "the row width is the table's");
-        // SAFETY: both checked just now.
-        unsafe { self.row_unchecked(state, actions) }
+        // SAFETY: the state is checked just now; the width is the table's.
+        unsafe { self.row_unchecked(state, self.num_actions.get()) }
     }
 
-    /// [`row`](Self::row) without its checks: the step loop checks each
-    /// state once, when the environment gives it, and the width once per
-    /// run, so that the four rows a step reads cost no bounds checks.
+    /// [`values`](Self::values) without its check, for a caller that knows
+    /// the row width `actions` itself: the step loop passes its
+    /// environment's `num_actions()`, a constant for tasks with a fixed
+    /// action set, so the row and every scan over it compile for that width
+    /// (unrolled). It checks each state once, when the environment gives
+    /// it, and the width once per run, so the four rows a step reads cost
+    /// no bounds checks.
     ///
     /// # Safety
     ///
@@ -303,15 +296,15 @@ impl QLambda {
         // caller's states are rows of the table and the action is checked
         // above, so `pair` is in the table; every pair on the trace list was
         // such a `pair` when it was listed, and only this function lists.
-        let (row, next_row) = unsafe { (self.row_unchecked(t.state, n), self.row_unchecked(t.next_state, n)) };
-        let value = row[t.action];
+        let (values, next_values) = unsafe { (self.row_unchecked(t.state, n), self.row_unchecked(t.next_state, n)) };
+        let value = values[t.action];
 
         // A1:15 — Δ ← r + γ·max_b Q(s',b) − Q(s,a)
-        let target = if t.terminal { t.reward } else { t.reward + gamma * max_value(next_row) };
+        let target = if t.terminal { t.reward } else { t.reward + gamma * max_value(next_values) };
         let td_error = target - value;
 
         // A1:18-19 — greedy test on the values before this update; ties count.
-        let greedy = value == max_value(row);
+        let greedy = value == max_value(values);
 
         if greedy {
             // A1:17 and A1:20-27 in one pass — the earlier traces decay by
