@@ -69,19 +69,19 @@ pub(super) fn boltzmann_weights(values: &[f64], temperature: f64, weights: &mut 
     let best = crate::agent::max_value(values);
     let mut sum = 0.0;
     for (w, &q) in weights.iter_mut().zip(values) {
-        // exp(0) = 1 exactly: the greedy actions need no call to exp, and
-        // at a small temperature most others underflow to exp's 0.
-        let x = (q - best) / temperature;
-        *w = if q == best {
-            1.0
-        } else if x <= EXP_ZERO {
-            0.0
-        } else {
-            exp(x)
-        };
+        // exp(0) = 1 exactly: the greedy actions need no call to exp.
+        *w = if q == best { 1.0 } else { weight((q - best) / temperature) };
         sum += *w;
     }
     sum
+}
+
+/// `exp(x)`, `x ≤ 0`, for a Boltzmann weight: at a small temperature most
+/// weights underflow, so `x ≤ EXP_ZERO` is tested before the call (in `exp`
+/// that test comes after the one for its fast path).
+#[inline(always)]
+fn weight(x: f64) -> f64 {
+    if x <= EXP_ZERO { 0.0 } else { exp(x) }
 }
 
 /// Boltzmann weights over the values scaled to [−1, 1]:
@@ -106,8 +106,7 @@ pub(super) fn scaled_boltzmann_weights(values: &[f64], temperature: f64, weights
             1.0
         } else {
             let scaled = 2.0 * (half - worst) / range - 1.0;
-            let x = (scaled - 1.0) / temperature;
-            if x <= EXP_ZERO { 0.0 } else { exp(x) }
+            weight((scaled - 1.0) / temperature)
         };
         sum += *w;
     }
