@@ -436,7 +436,9 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         // smaller table may have been put there since.
         assert!(state < states, "state {state} of a learner for {states} states");
         // SAFETY: both states checked just now; the width is the agent's.
-        unsafe { self.update(transition, self.agent.num_actions(), &parameters) };
+        // Not `A::CONSTANT`: between steps the caller may have listed pairs
+        // with another α through the public `agent`.
+        unsafe { self.update(transition, self.agent.num_actions(), &parameters, false) };
     }
 
     /// A1:5-6 — this step's parameters: the exploration parameter (Eq. 8
@@ -477,12 +479,15 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     /// `step` was split into act and learn (out of line it costs about 4%
     /// more instructions per step).
     ///
+    /// `uniform_alpha` is [`QLambda::learn_unchecked`]'s: every listed pair
+    /// has this step's α.
+    ///
     /// # Safety
     ///
     /// Both states of `t` are the agent's and `actions` is its number of
     /// actions ([`QLambda::learn_unchecked`]).
     #[inline(always)]
-    unsafe fn update(&mut self, t: &Transition, actions: usize, parameters: &StepParameters) {
+    unsafe fn update(&mut self, t: &Transition, actions: usize, parameters: &StepParameters, uniform_alpha: bool) {
         // A1:14-31 — Q(λ) update with the step's λ and α; VDBE adapts ε(s_e)
         // from each change with the step's φ (Eq. 7).
         let StepParameters { exploration, lambda, alpha } = *parameters;
@@ -495,6 +500,7 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
                 width,
                 lambda,
                 alpha,
+                uniform_alpha,
                 #[inline(always)]
                 |s_e, change| policy.observe_value_change(s_e, change, exploration),
             )
@@ -549,8 +555,10 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         let transition =
             Transition { state, action, reward: step.reward, next_state: step.state, terminal: step.terminal };
         // SAFETY: `state` by the caller's promise, the successor checked
-        // just now.
-        unsafe { self.update(&transition, actions, &parameters) };
+        // just now. A fixed α slot lists every pair with its one α: the
+        // loops that call this begin with an empty trace list
+        // (`begin_run`), and nothing else can list a pair during them.
+        unsafe { self.update(&transition, actions, &parameters, A::CONSTANT) };
         step
     }
 

@@ -422,3 +422,37 @@ fn fixed_values_in_run_time_slots_give_the_same_bits() {
         .unwrap();
     assert_eq!(run(slots), reference.agent.table());
 }
+
+/// A learned α slot lists each pair with the α drawn at its visit, so the
+/// traced pairs carry different α (per-pair α, docs/MODEL.md §7). The step
+/// loop credits each with its own (only a `Fixed` α slot lets it multiply
+/// by one α·Δ), as `act`/`learn` do: 2000 steps of REC-local α by both leave
+/// the same bits, with lists of several α along the way.
+#[test]
+fn the_loop_credits_each_traced_pair_with_its_own_alpha() {
+    let mut looped = learner(Kind::Fixed, Kind::Local, Advantage::Raw, 0.5);
+    let mut driven = looped.clone();
+    let mut robot = CrawlingRobot::new(1.0);
+    let mut rng = run_rng(9, 0, 0);
+    let mut mixed_lists = 0;
+    looped
+        .run_continuing_observed(&mut robot.clone(), 2000, &mut rng, |_, _, l| {
+            let entries = l.agent.traces().entries();
+            mixed_lists += usize::from(entries.iter().any(|e| e.alpha != entries[0].alpha));
+        })
+        .unwrap();
+    assert!(mixed_lists > 100, "only {mixed_lists} steps had pairs of several α");
+
+    let mut rng2 = run_rng(9, 0, 0);
+    let mut state = robot.reset(&mut rng2);
+    driven.begin_episode(&mut rng2);
+    for _ in 0..2000 {
+        let action = driven.act(state, &mut rng2);
+        let step = robot.step(action, &mut rng2);
+        driven.learn(&tr(state, action, step.reward, step.state));
+        state = step.state;
+    }
+    let bits = |l: &SlotLearner| l.agent.table().iter().map(|q| q.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&looped), bits(&driven));
+    assert_eq!(format!("{looped:?}"), format!("{driven:?}"));
+}

@@ -260,12 +260,18 @@ impl QLambda {
         let states = self.num_states;
         assert!(t.state < states && t.next_state < states, "the transition's states are not the table's");
         // SAFETY: both states checked just now; the width is the table's.
-        unsafe { self.learn_unchecked(t, self.num_actions, lambda, alpha, on_update) }
+        unsafe { self.learn_unchecked(t, self.num_actions, lambda, alpha, false, on_update) }
     }
 
     /// [`learn`](Self::learn) with rows of width `actions`, without
     /// checking the states (see [`row_unchecked`](Self::row_unchecked)).
     /// The action is checked: it comes from a policy.
+    ///
+    /// `uniform_alpha` says that every listed pair was listed with this
+    /// `alpha` (the learner's loops with a fixed α slot: they begin with an
+    /// empty list and list every pair with that α). The pass then credits
+    /// with `α·Δ`, computed once, instead of reading each pair's own α: the
+    /// same products, since `α_e·Δ·e = (α·Δ)·e` when `α_e = α`.
     ///
     /// # Safety
     ///
@@ -279,6 +285,7 @@ impl QLambda {
         actions: NonZeroUsize,
         lambda: f64,
         alpha: f64,
+        uniform_alpha: bool,
         mut on_update: impl FnMut(usize, f64),
     ) -> f64 {
         debug_assert!((0.0..=1.0).contains(&lambda) && alpha > 0.0 && alpha <= 1.0, "λ = {lambda}, α = {alpha}");
@@ -313,6 +320,7 @@ impl QLambda {
             // pair is credited with its own α.
             let row = zero_other_traces.then(|| t.state * n..(t.state + 1) * n);
             let q = &mut self.q;
+            let alpha_td_error = alpha * td_error;
             // The credit is inlined into each copy of the pass: out of line
             // VDBE's Eq. 7 (an exp) costs a call per traced pair.
             self.traces.decay_replace_credit(
@@ -323,7 +331,8 @@ impl QLambda {
                 row,
                 #[inline(always)]
                 |p, alpha_p, trace| {
-                    let change = alpha_p * td_error * trace;
+                    // A1:21 — Q(s_e,a_e) += α_e·Δ·e(s_e,a_e)
+                    let change = if uniform_alpha { alpha_td_error * trace } else { alpha_p * td_error * trace };
                     // SAFETY: a listed pair (see above).
                     unsafe { *q.get_unchecked_mut(p) += change };
                     on_update(p / actions, change);

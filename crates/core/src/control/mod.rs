@@ -53,6 +53,12 @@ use crate::policy::ParameterScale;
 /// assert_eq!((control.scale(), control.num_states(), control.value_range()), (None, None, (0.1, 0.1)));
 /// ```
 pub trait ExplorationControl {
+    /// Whether every [`parameter`](Self::parameter) is the one value the
+    /// control was built with ([`Fixed`]). The learner's step loop then
+    /// knows that a fixed α slot listed every traced pair with that α, and
+    /// credits them without reading each pair's own.
+    const CONSTANT: bool = false;
+
     /// A new episode starts.
     fn begin_episode<R: Rng + ?Sized>(&mut self, _rng: &mut R) {}
 
@@ -207,6 +213,8 @@ impl Fixed {
 }
 
 impl ExplorationControl for Fixed {
+    const CONSTANT: bool = true;
+
     fn parameter<R: Rng + ?Sized>(&mut self, _state: usize, _rng: &mut R) -> f64 {
         self.value
     }
