@@ -15,12 +15,45 @@ pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
     // without a branch (a data-dependent branch here mispredicts): a single
     // bit is the greedy action.
     if values.len() <= 64 {
-        let ties = values.iter().enumerate().fold(0u64, |ties, (a, &q)| ties | (u64::from(q == best) << a));
+        let ties = best_bits(values, best);
         if ties.is_power_of_two() {
             return ties.trailing_zeros() as usize;
         }
     }
     tie_break(values, best, rng)
+}
+
+/// One bit per value equal to `best` (bit `a` for `values[a]`), for rows of
+/// at most 64 values.
+///
+/// On x86-64 it compares two values at a time (SSE2, which every x86-64 CPU
+/// has): the same `==` (NaN equals nothing, −0 equals +0), in half the
+/// instructions of one compare and one shift per value (robot ε-greedy 322 →
+/// 316 instructions a step). Elsewhere it is [`best_bits_each`].
+#[inline(always)]
+fn best_bits(values: &[f64], best: f64) -> u64 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_mm_cmpeq_pd, _mm_movemask_pd, _mm_set_pd, _mm_set1_pd};
+        // SAFETY: SSE2 is part of every x86-64 target.
+        let best2 = unsafe { _mm_set1_pd(best) };
+        let pairs = values.chunks_exact(2);
+        let last = pairs.remainder().first().map_or(0, |&q| u64::from(q == best) << (values.len() - 1));
+        pairs.enumerate().fold(last, |bits, (i, pair)| {
+            // SAFETY: as above.
+            let equal = unsafe { _mm_movemask_pd(_mm_cmpeq_pd(_mm_set_pd(pair[1], pair[0]), best2)) } as u64;
+            bits | equal << (2 * i)
+        })
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    best_bits_each(values, best)
+}
+
+/// [`best_bits`] one value at a time.
+#[cfg(any(test, not(target_arch = "x86_64")))]
+#[inline(always)]
+fn best_bits_each(values: &[f64], best: f64) -> u64 {
+    values.iter().enumerate().fold(0u64, |bits, (a, &q)| bits | (u64::from(q == best) << a))
 }
 
 /// [`greedy`] when its bits did not give the action: a tie, more than 64
@@ -143,5 +176,47 @@ pub(super) fn mix_with_greedy(values: &[f64], epsilon: f64, out: &mut [f64]) {
     for (p, &q) in out.iter_mut().zip(values) {
         let greedy = if q == best { 1.0 / ties } else { 0.0 };
         *p = epsilon * *p + (1.0 - epsilon) * greedy;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+
+    use super::{best_bits, best_bits_each};
+
+    /// A value of a row: mostly a few values that tie, and ±0, NaN and ±∞.
+    fn value() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            4 => (0..3u8).prop_map(f64::from),
+            1 => prop_oneof![Just(0.0), Just(-0.0), Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY)],
+            1 => any::<f64>(),
+        ]
+    }
+
+    proptest! {
+        /// Both ways give the same bits, for every row width up to 64 (odd
+        /// widths leave one value after the pairs) and any `best`, also one
+        /// that is no value of the row.
+        #[test]
+        fn best_bits_are_one_compare_per_value(
+            values in prop::collection::vec(value(), 1..=64),
+            pick in any::<prop::sample::Index>(),
+            other in value(),
+            from_row in any::<bool>(),
+        ) {
+            let best = if from_row { values[pick.index(values.len())] } else { other };
+            prop_assert_eq!(best_bits(&values, best), best_bits_each(&values, best));
+        }
+    }
+
+    /// By hand: row (1, 2, 2, −0, NaN) against 2 is 0b00110; against +0 it
+    /// is bit 3 alone (−0 == +0); NaN equals nothing.
+    #[test]
+    fn best_bits_by_hand() {
+        let row = [1.0, 2.0, 2.0, -0.0, f64::NAN];
+        assert_eq!(best_bits(&row, 2.0), 0b00110);
+        assert_eq!(best_bits(&row, 0.0), 0b01000);
+        assert_eq!(best_bits(&row, f64::NAN), 0);
     }
 }
