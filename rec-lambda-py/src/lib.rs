@@ -1,10 +1,10 @@
 //! `rec_lambda._core`: the compiled half of the `rec_lambda` Python package.
 //!
-//! - [`learner`]: `Agent`, a Q(λ) learner chosen by name at run time and
+//! - `learner`: `Agent`, a Q(λ) learner chosen by name at run time and
 //!   dispatched once into a loop compiled for its policy × control;
-//! - [`task`]: `Task`, the crawling robot and the mountain cars as Rust
+//! - `task`: `Task`, the crawling robot and the mountain cars as Rust
 //!   environments, steppable from Python or run whole inside an agent;
-//! - [`sweep`]: `run_experiment`, the CLI's sweep driver.
+//! - `sweep`: `run_experiment`, the CLI's sweep driver.
 //!
 //! Settings go through the sweep layer's experiment reader, so a bad value
 //! raises the CLI's message. No Rust panic is meant to cross into Python:

@@ -20,13 +20,15 @@
 //! | [`run`] | [`Learner`](run::Learner): one agent-environment loop, or one step at a time (`act`, `learn`); a control per learnable parameter (exploration, λ, α); the per-run generator |
 //! | [`experiment`] | cells of resolved settings, run in parallel, reproducibly |
 //! | [`stats`] | mean, standard error and 95% interval over runs |
-//! | [`config`] | experiment files (TOML) and their sweep axes, into cells |
-//! | [`output`] | `summary.csv`, `curves.csv`, `states.csv`, `manifest.json`; the per-cell parts that let sweeps resume and shards merge |
-//! | [`report`] | results files read back; figures; the paper's claims checked; `report.md` |
+//! | [`settings`] | every setting declared once: path, type, default, docs; what experiment files and the reference read |
+//! | [`math`] | `exp` and `cos` with the same bits on every CPU |
 //!
-//! The algorithmic core (`env` to `experiment`) knows nothing about files;
-//! `config`, `output` and `report` are the front-end layer the `rec-lambda`
-//! binary uses (its subcommands live in `src/cli/`, one module each).
+//! This crate knows nothing about files. The front end is in crates of its
+//! own, which the `rec-lambda` binary uses (its subcommands live in
+//! `src/cli/`, one module each): `rec-lambda-sweep` (experiment files into
+//! cells, the result files, and the sweep driver with resume, shards and
+//! merge) and `rec-lambda-report` (results read back, figures, the paper's
+//! claims checked, `report.md`).
 //!
 //! ## Reproducibility
 //!

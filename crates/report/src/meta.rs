@@ -4,7 +4,7 @@
 //!
 //! The reproduction runs, per task, the [`Part`]s into `<dir>/<task>/<part>/`;
 //! this module reads their summaries back, tests each goal with a test stated
-//! before the numbers ([`lambda_goal`], [`joint_goal`], [`scale_goal`]), draws
+//! before the numbers ([`grid_comparison`], [`joint_goal`], [`scale_goal`]), draws
 //! the figures and writes `<dir>/report.md`.
 
 use std::fmt::Write as _;

@@ -8,7 +8,7 @@
 //! same experiment path as `reproduce` (the same files, the same config
 //! reader, the same fixed-parameter sweeps with the variant's non-REC
 //! overrides), and [`write_report`] reads the result files back and runs
-//! the same claim checkers ([`paper::check_claims_in`]) on each.
+//! the same claim checkers ([`crate::paper::check_claims_in`]) on each.
 //!
 //! Layout under the sensitivity directory `ROOT` (see [`Layout`]):
 //! `ROOT/<fig>/<variant>/rec` (the REC experiment), `…/fixed-<policy>` (the

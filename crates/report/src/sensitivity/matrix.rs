@@ -23,7 +23,7 @@ pub struct VerdictMatrix {
     /// The line under the title.
     pub subtitle: String,
     /// One label per row (claim), wrapped onto lines of at most
-    /// [`ROW_LABEL_CHARS`] characters at spaces.
+    /// 50 characters (`ROW_LABEL_CHARS`) at spaces.
     pub rows: Vec<String>,
     /// One label per column (variant).
     pub columns: Vec<String>,

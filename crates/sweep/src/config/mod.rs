@@ -204,7 +204,7 @@ impl Override {
 pub struct Cell {
     /// The resolved settings.
     pub spec: CellSpec,
-    /// One value per [`Experiment::columns`] entry.
+    /// One value per entry of [`Experiment`]'s `columns`.
     pub labels: Vec<String>,
 }
 
