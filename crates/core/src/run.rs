@@ -365,8 +365,12 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         check_values(Part::LambdaControl, self.lambda_control.value_range(), "0 ≤ λ ≤ 1", |low, high| {
             low >= 0.0 && high <= 1.0 && low <= high
         })?;
-        check_values(Part::AlphaControl, self.alpha_control.value_range(), "0 < α ≤ 1", |low, high| {
-            low > 0.0 && high <= 1.0 && low <= high
+        let alpha = self.alpha_control.value_range();
+        check_values(Part::AlphaControl, alpha, "0 < α ≤ 1", |low, high| low > 0.0 && high <= 1.0 && low <= high)?;
+        // The step loop credits every traced pair with a CONSTANT α slot's
+        // one value (`ExplorationControl::CONSTANT`).
+        check_values(Part::AlphaControl, alpha, "one value, as the control is CONSTANT", |low, high| {
+            !A::CONSTANT || low == high
         })
     }
 

@@ -499,6 +499,36 @@ fn the_lambda_and_alpha_slots_refuse_values_out_of_range_and_other_sizes() {
     assert!(learner().with_lambda_control(Fixed::new(0.0)).unwrap().with_alpha_control(Fixed::new(1.0)).is_ok());
 }
 
+/// A control that says it is `CONSTANT` but gives a range of values.
+#[derive(Debug, Clone)]
+struct NotConstant;
+
+impl ExplorationControl for NotConstant {
+    const CONSTANT: bool = true;
+
+    fn parameter<R: Rng + ?Sized>(&mut self, _state: usize, rng: &mut R) -> f64 {
+        rng.random_range(0.25..=0.5)
+    }
+
+    fn value_range(&self) -> (f64, f64) {
+        (0.25, 0.5)
+    }
+}
+
+/// The step loop credits every traced pair with a `CONSTANT` α slot's one
+/// value, so an α slot that claims it and ranges is refused; in the λ slot,
+/// which does not rely on it, it is allowed.
+#[test]
+fn a_constant_alpha_slot_must_have_one_value() {
+    let learner = || Learner::new(robot_agent(25), EpsilonGreedy::new(4), Fixed::new(0.1)).unwrap();
+    let err = learner().with_alpha_control(NotConstant).unwrap_err();
+    let allowed = "one value, as the control is CONSTANT";
+    assert_eq!(err, LearnerError::Values { part: Part::AlphaControl, low: 0.25, high: 0.5, allowed });
+    assert_eq!(err.to_string(), format!("the α control gives values in [0.25, 0.5], but allowed is {allowed}"));
+    assert!(learner().with_lambda_control(NotConstant).is_ok());
+    assert!(learner().with_alpha_control(Fixed::new(0.5)).is_ok());
+}
+
 /// The panic, `range end index 44 out of range for slice of length
 /// 40`: an agent for 10 states on the 25-state robot. Now an error, before
 /// anything is drawn.

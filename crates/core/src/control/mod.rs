@@ -56,7 +56,9 @@ pub trait ExplorationControl {
     /// Whether every [`parameter`](Self::parameter) is the one value the
     /// control was built with ([`Fixed`]). The learner's step loop then
     /// knows that a fixed α slot listed every traced pair with that α, and
-    /// credits them without reading each pair's own.
+    /// credits them without reading each pair's own. A
+    /// [`Learner`](crate::run::Learner) refuses a `CONSTANT` α control whose
+    /// [`value_range`](Self::value_range) is not a single value.
     const CONSTANT: bool = false;
 
     /// A new episode starts.
