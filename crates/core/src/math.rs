@@ -158,6 +158,17 @@ pub fn exp(x: f64) -> f64 {
         }
         return exp_special(x);
     }
+    exp_fast(x)
+}
+
+/// [`exp`] for −512 < x < 512 without its range test, for a caller whose own
+/// test already bounds x (a Boltzmann weight, VDBE's Eq. 7): the same bits.
+/// It is `exp`'s fast path, which for |x| < 2^-54 (where `exp` answers
+/// `1 + x`) gives `1 + x` too: k = 0, r = x, and x²/2 is below half an ulp
+/// of x. NaN stays NaN; other x give nonsense, not undefined behaviour.
+#[inline(always)]
+pub(crate) fn exp_fast(x: f64) -> f64 {
+    debug_assert!(x.abs() < 512.0 || x.is_nan(), "exp_fast({x})");
     let (tmp, sbits, _) = exp_reduced(x);
     let scale = f64::from_bits(sbits);
     scale + scale * tmp
@@ -899,3 +910,47 @@ static SIN_TAYLOR: [[u64; 2]; 7] = [
     [0x3de6124613a86d09, 0x3a8f28e0cc748ebe],
 ];
 // END GENERATED TABLES
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+
+    use super::{exp, exp_fast};
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+        /// `exp_fast` is `exp` on −512 < x < 512: uniformly over the range,
+        /// and by magnitude down to the subnormals, where `exp` answers
+        /// `1 + x` on its own path.
+        #[test]
+        fn exp_fast_is_exp_below_512(
+            uniform in -511.999f64..511.999,
+            mantissa in 1.0f64..2.0,
+            power in -1074i32..9,
+            negative in any::<bool>(),
+        ) {
+            let by_magnitude = mantissa * 2f64.powi(power);
+            let by_magnitude = if negative { -by_magnitude } else { by_magnitude };
+            for x in [uniform, by_magnitude] {
+                prop_assume!(x.abs() < 512.0);
+                prop_assert_eq!(exp_fast(x).to_bits(), exp(x).to_bits(), "x = {:e}", x);
+            }
+        }
+    }
+
+    /// The edges of `exp`'s fast-path test, and the tiny arguments it sends
+    /// elsewhere: ±0, the least subnormal, 2^-54 and its neighbour below,
+    /// and the largest argument below 512.
+    #[test]
+    fn exp_fast_is_exp_at_the_edges() {
+        let tiny = f64::from_bits(0x3c90_0000_0000_0000); // 2^-54
+        let below_512 = f64::from_bits(512f64.to_bits() - 1);
+        for x in [0.0, f64::from_bits(1), tiny, f64::from_bits(tiny.to_bits() - 1), f64::MIN_POSITIVE, below_512] {
+            for x in [x, -x] {
+                assert_eq!(exp_fast(x).to_bits(), exp(x).to_bits(), "x = {x:e}");
+            }
+        }
+        assert!(exp_fast(f64::NAN).is_nan());
+    }
+}

@@ -288,6 +288,32 @@ fn greedy_ignores_nan_values() {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
+    /// Eq. 7 has the bits of its formula, `ε + δ·(1 − exp(−|c|/φ) − ε)`,
+    /// for changes and φ of any size: also where the exp is skipped, as its
+    /// result cannot matter (|c|/φ ≥ 37.5), and at |c|/φ = ∞.
+    #[test]
+    fn vdbe_eq7_has_the_bits_of_its_formula(
+        changes in prop::collection::vec(
+            prop_oneof![
+                3 => -50.0f64..50.0,
+                1 => Just(0.0),
+                1 => Just(-0.0),
+                1 => proptest::num::f64::NORMAL | proptest::num::f64::SUBNORMAL,
+            ],
+            1..40,
+        ),
+        log_phi in -40.0f64..10.0,
+    ) {
+        let phi = log_phi.exp();
+        let mut p = VdbeSoftmax::new(1, 4, 1.0).unwrap();
+        let mut want = 1.0f64;
+        for &c in &changes {
+            p.observe_value_change(0, c, phi);
+            want += 0.25 * (1.0 - rec_lambda::math::exp(-c.abs() / phi) - want);
+            prop_assert_eq!(p.epsilon(0).to_bits(), want.to_bits(), "change {:e}, φ {:e}", c, phi);
+        }
+    }
+
     /// Softmax's action is the walk of Eq. 5's weights with one uniform
     /// draw, whether its weights fit the stack array (≤ 8 actions) or go
     /// to its buffer.

@@ -32,6 +32,9 @@ impl VdbeSoftmax {
     /// Temperature of the exploring Boltzmann actions (the paper: 1).
     pub const DEFAULT_TEMPERATURE: f64 = 1.0;
 
+    /// From this `|α·Δ·e|/φ` on, Eq. 7's `1 − exp(−|α·Δ·e|/φ)` is exactly 1.
+    const SURE_CHANGE: f64 = 37.5;
+
     /// VDBE-Softmax for `num_states` ≥ 1 states and `num_actions` ≥ 1
     /// actions, its exploring actions at a finite `temperature` > 0 (named
     /// `boltzmann_temperature` in errors, as in experiment files);
@@ -95,10 +98,34 @@ impl Policy for VdbeSoftmax {
 
     #[inline(always)]
     fn observe_value_change(&mut self, state: usize, value_change: f64, sensitivity: f64) {
-        // Eq. 7: ε(s_e) ← ε(s_e) + δ·[1 − exp(−|α·Δ·e|/φ) − ε(s_e)]. With a
-        // tiny φ the quotient may overflow to ∞; exp(−∞) = 0 is then the exact
-        // limit. φ > 0 is validated, so 0/0 cannot arise from a finite change.
+        // Eq. 7: ε(s_e) ← ε(s_e) + δ·[1 − exp(−|α·Δ·e|/φ) − ε(s_e)]. φ > 0 is
+        // validated, so 0/0 cannot arise from a finite change.
+        let x = value_change.abs() / sensitivity;
+        // 1 − e^−x rounds to 1 once e^−x ≤ 2^-54, that is x ≥ 54·ln 2 ≈ 37.43
+        // (e^−37.5 ≈ 0.94·2^-54): there, and at x = ∞ (a tiny φ), the exp is
+        // skipped with the same bits. Below, −x is in exp's fast path; NaN
+        // stays NaN.
+        let novelty = if x >= Self::SURE_CHANGE { 1.0 } else { 1.0 - crate::math::exp_fast(-x) };
         let epsilon = &mut self.epsilon[state];
-        *epsilon += self.delta * (1.0 - crate::math::exp(-value_change.abs() / sensitivity) - *epsilon);
+        *epsilon += self.delta * (novelty - *epsilon);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::VdbeSoftmax;
+    use crate::math::exp;
+
+    /// Eq. 7's `1 − e^−x` is exactly 1 from `SURE_CHANGE` on: e^−37.5 ≈
+    /// 5.2·10^-17 ≤ 2^-54 ≈ 5.55·10^-17, half an ulp below 1, so `1 − e^−x`
+    /// rounds to 1 (a tie at 2^-54 rounds to even, 1); `exp` is monotone
+    /// (tests/math.rs), so every larger x gives 1 too. Just below 37.43 it
+    /// does not: the threshold is not far from the exact one.
+    #[test]
+    fn eq7_is_exactly_one_from_the_sure_change_on() {
+        let x = VdbeSoftmax::SURE_CHANGE;
+        assert!(exp(-x) <= 2f64.powi(-54));
+        assert_eq!(1.0 - exp(-x), 1.0);
+        assert_ne!(1.0 - exp(-37.4), 1.0);
     }
 }
