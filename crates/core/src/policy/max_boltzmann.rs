@@ -21,8 +21,7 @@ use crate::error::{ParameterError, Range, check_count};
 /// ```
 #[derive(Debug, Clone)]
 pub struct MaxBoltzmann {
-    temperature: f64,
-    weights: Vec<f64>,
+    explore: ScaledBoltzmann,
 }
 
 impl MaxBoltzmann {
@@ -32,62 +31,79 @@ impl MaxBoltzmann {
     /// MBE over `num_actions` ≥ 1 actions with a finite `temperature` > 0
     /// (named `boltzmann_temperature` in errors, as in experiment files).
     pub fn new(num_actions: usize, temperature: f64) -> Result<Self, ParameterError> {
-        check_count("num_actions", num_actions)?;
-        let temperature = check_temperature(temperature)?;
-        Ok(Self { temperature, weights: vec![0.0; num_actions] })
+        Ok(Self { explore: ScaledBoltzmann::new(num_actions, temperature)? })
     }
 
     /// The temperature of the exploring actions.
     pub fn temperature(&self) -> f64 {
+        self.explore.temperature
+    }
+}
+
+/// The part that MBE and VDBE-Softmax share: with probability ε a Boltzmann
+/// action over `Q(s,·)` scaled to [−1, 1] at a fixed temperature τ, else a
+/// greedy one.
+#[derive(Debug, Clone)]
+pub(super) struct ScaledBoltzmann {
+    temperature: f64,
+    /// The weight of a least-valued action, whose scaled value is −1: it is
+    /// `exp(−2/τ)` every step, so it is computed once.
+    worst_weight: f64,
+    weights: Vec<f64>,
+}
+
+impl ScaledBoltzmann {
+    /// Over `num_actions` ≥ 1 actions, at a finite `temperature` > 0 (named
+    /// `boltzmann_temperature` in errors, as in experiment files).
+    pub(super) fn new(num_actions: usize, temperature: f64) -> Result<Self, ParameterError> {
+        check_count("num_actions", num_actions)?;
+        let temperature = Range::Positive.check("boltzmann_temperature", temperature)?;
+        let worst_weight = select::scaled_weight(-1.0, temperature);
+        Ok(Self { temperature, worst_weight, weights: vec![0.0; num_actions] })
+    }
+
+    pub(super) fn temperature(&self) -> f64 {
         self.temperature
     }
-}
 
-/// A Boltzmann temperature of MBE or VDBE-Softmax: finite and > 0.
-pub(super) fn check_temperature(temperature: f64) -> Result<f64, ParameterError> {
-    Range::Positive.check("boltzmann_temperature", temperature)
-}
-
-/// The explore-or-exploit step that MBE and VDBE-Softmax share: with
-/// probability `epsilon` a scaled-Boltzmann action, else a greedy one.
-#[inline(always)]
-pub(super) fn select_max_boltzmann<R: Rng + ?Sized>(
-    values: &[f64],
-    epsilon: f64,
-    temperature: f64,
-    weights: &mut [f64],
-    rng: &mut R,
-) -> usize {
-    if rng.random::<f64>() < epsilon {
-        let weights = &mut weights[..values.len()];
-        let sum = select::scaled_boltzmann_weights(values, temperature, weights);
-        select::sample(weights, sum, rng)
-    } else {
-        select::greedy(values, rng)
+    pub(super) fn num_actions(&self) -> usize {
+        self.weights.len()
     }
-}
 
-/// `π = ε·Boltzmann(scaled Q) + (1 − ε)·greedy`.
-pub(super) fn max_boltzmann_probabilities(values: &[f64], epsilon: f64, temperature: f64, out: &mut [f64]) {
-    let sum = select::scaled_boltzmann_weights(values, temperature, out);
-    select::normalise(out, sum);
-    select::mix_with_greedy(values, epsilon, out);
+    /// With probability `epsilon` a scaled-Boltzmann action, else a greedy one.
+    #[inline(always)]
+    pub(super) fn select<R: Rng + ?Sized>(&mut self, values: &[f64], epsilon: f64, rng: &mut R) -> usize {
+        if rng.random::<f64>() < epsilon {
+            let weights = &mut self.weights[..values.len()];
+            let sum = select::scaled_boltzmann_weights(values, self.temperature, self.worst_weight, weights);
+            select::sample(weights, sum, rng)
+        } else {
+            select::greedy(values, rng)
+        }
+    }
+
+    /// `π = ε·Boltzmann(scaled Q) + (1 − ε)·greedy`.
+    pub(super) fn probabilities(&self, values: &[f64], epsilon: f64, out: &mut [f64]) {
+        let sum = select::scaled_boltzmann_weights(values, self.temperature, self.worst_weight, out);
+        select::normalise(out, sum);
+        select::mix_with_greedy(values, epsilon, out);
+    }
 }
 
 impl Policy for MaxBoltzmann {
     type Scale = LinearScale;
 
     fn num_actions(&self) -> usize {
-        self.weights.len()
+        self.explore.num_actions()
     }
 
     // Inlined into the step loop, where `values.len()` is often a constant.
     #[inline(always)]
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], _state: usize, epsilon: f64, rng: &mut R) -> usize {
-        select_max_boltzmann(values, epsilon, self.temperature, &mut self.weights, rng)
+        self.explore.select(values, epsilon, rng)
     }
 
     fn probabilities(&self, values: &[f64], _state: usize, epsilon: f64, out: &mut [f64]) {
-        max_boltzmann_probabilities(values, epsilon, self.temperature, out);
+        self.explore.probabilities(values, epsilon, out);
     }
 }

@@ -119,8 +119,15 @@ fn weight(x: f64) -> f64 {
 
 /// Boltzmann weights over the values scaled to [−1, 1]:
 /// `2·(Q − min)/(max − min) − 1`, all equal when `max == min` (MODEL.md §2).
+/// `worst_weight` is [`scaled_weight`]`(−1, temperature)`, the weight of the
+/// least values.
 #[inline(always)]
-pub(super) fn scaled_boltzmann_weights(values: &[f64], temperature: f64, weights: &mut [f64]) -> f64 {
+pub(super) fn scaled_boltzmann_weights(
+    values: &[f64],
+    temperature: f64,
+    worst_weight: f64,
+    weights: &mut [f64],
+) -> f64 {
     // Halved before subtracting, so max − min cannot overflow for finite
     // values; halving is exact (but for subnormals), so the ratio has the
     // same bits as the unhalved formula whenever that one is finite.
@@ -131,19 +138,30 @@ pub(super) fn scaled_boltzmann_weights(values: &[f64], temperature: f64, weights
         weights.fill(1.0);
         return weights.len() as f64;
     }
+    // A least value scales to 2·0/range − 1 = −1 exactly, its weight is
+    // `worst_weight`; but for worst = −∞, where it is ∞ − ∞ = NaN (NaN
+    // equals nothing).
+    let worst_key = if worst > f64::NEG_INFINITY { worst } else { f64::NAN };
     let mut sum = 0.0;
     for (w, &q) in weights.iter_mut().zip(values) {
         let half = q / 2.0;
         // Shifted by the scaled maximum, 1, as in `boltzmann_weights`.
         *w = if half == best {
             1.0
+        } else if half == worst_key {
+            worst_weight
         } else {
-            let scaled = 2.0 * (half - worst) / range - 1.0;
-            weight((scaled - 1.0) / temperature)
+            scaled_weight(2.0 * (half - worst) / range - 1.0, temperature)
         };
         sum += *w;
     }
     sum
+}
+
+/// The weight of a `scaled` value in [−1, 1], shifted by the scaled maximum.
+#[inline(always)]
+pub(super) fn scaled_weight(scaled: f64, temperature: f64) -> f64 {
+    weight((scaled - 1.0) / temperature)
 }
 
 /// Draws an index with probability `weights[i] / sum`.
@@ -183,7 +201,7 @@ pub(super) fn mix_with_greedy(values: &[f64], epsilon: f64, out: &mut [f64]) {
 mod tests {
     use proptest::prelude::*;
 
-    use super::{best_bits, best_bits_each};
+    use super::{best_bits, best_bits_each, scaled_boltzmann_weights, scaled_weight};
 
     /// A value of a row: mostly a few values that tie, and ±0, NaN and ±∞.
     fn value() -> impl Strategy<Value = f64> {
@@ -207,6 +225,37 @@ mod tests {
         ) {
             let best = if from_row { values[pick.index(values.len())] } else { other };
             prop_assert_eq!(best_bits(&values, best), best_bits_each(&values, best));
+        }
+    }
+
+    proptest! {
+        /// The least values' weight, computed once, has the bits of the
+        /// formula that every other weight takes: for ties at the least
+        /// value, ±0, ±∞ and NaN, and any temperature.
+        #[test]
+        fn the_least_weight_is_the_formulas(
+            values in prop::collection::vec(value(), 1..=8),
+            temperature in prop_oneof![Just(1.0), 1e-3f64..1e3, Just(1e-300)],
+        ) {
+            let mut weights = vec![0.0; values.len()];
+            let worst_weight = scaled_weight(-1.0, temperature);
+            let sum = scaled_boltzmann_weights(&values, temperature, worst_weight, &mut weights);
+            // MODEL.md §2, each weight from the formula.
+            let best = values.iter().copied().fold(f64::NEG_INFINITY, |b, q| if q > b { q } else { b }) / 2.0;
+            let worst = values.iter().copied().fold(f64::INFINITY, f64::min) / 2.0;
+            let range = best - worst;
+            let want: Vec<f64> = values
+                .iter()
+                .map(|&q| match q / 2.0 {
+                    _ if range == 0.0 => 1.0,
+                    half if half == best => 1.0,
+                    half => scaled_weight(2.0 * (half - worst) / range - 1.0, temperature),
+                })
+                .collect();
+            let want_sum = if range == 0.0 { values.len() as f64 } else { want.iter().sum() };
+            let bits = |v: &[f64]| v.iter().map(|w| w.to_bits()).collect::<Vec<_>>();
+            prop_assert_eq!(bits(&weights), bits(&want));
+            prop_assert_eq!(sum.to_bits(), want_sum.to_bits());
         }
     }
 

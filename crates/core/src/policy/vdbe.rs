@@ -2,7 +2,7 @@
 
 use rand::Rng;
 
-use super::max_boltzmann::{check_temperature, max_boltzmann_probabilities, select_max_boltzmann};
+use super::max_boltzmann::ScaledBoltzmann;
 use super::{LogScale, Policy};
 use crate::error::{ParameterError, check_count};
 
@@ -24,8 +24,7 @@ use crate::error::{ParameterError, check_count};
 pub struct VdbeSoftmax {
     epsilon: Vec<f64>,
     delta: f64,
-    temperature: f64,
-    weights: Vec<f64>,
+    explore: ScaledBoltzmann,
 }
 
 impl VdbeSoftmax {
@@ -41,19 +40,13 @@ impl VdbeSoftmax {
     /// δ = 1/|A(s)| (Section 3.1), ε(s) = 1 everywhere.
     pub fn new(num_states: usize, num_actions: usize, temperature: f64) -> Result<Self, ParameterError> {
         check_count("num_states", num_states)?;
-        check_count("num_actions", num_actions)?;
-        let temperature = check_temperature(temperature)?;
-        Ok(Self {
-            epsilon: vec![1.0; num_states],
-            delta: 1.0 / num_actions as f64,
-            temperature,
-            weights: vec![0.0; num_actions],
-        })
+        let explore = ScaledBoltzmann::new(num_actions, temperature)?;
+        Ok(Self { epsilon: vec![1.0; num_states], delta: 1.0 / num_actions as f64, explore })
     }
 
     /// The temperature of the exploring actions.
     pub fn temperature(&self) -> f64 {
-        self.temperature
+        self.explore.temperature()
     }
 
     /// The exploration rate ε(s).
@@ -71,7 +64,7 @@ impl Policy for VdbeSoftmax {
     type Scale = LogScale;
 
     fn num_actions(&self) -> usize {
-        self.weights.len()
+        self.explore.num_actions()
     }
 
     fn num_states(&self) -> Option<usize> {
@@ -81,11 +74,11 @@ impl Policy for VdbeSoftmax {
     // Inlined into the step loop, where `values.len()` is often a constant.
     #[inline(always)]
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], state: usize, _sensitivity: f64, rng: &mut R) -> usize {
-        select_max_boltzmann(values, self.epsilon[state], self.temperature, &mut self.weights, rng)
+        self.explore.select(values, self.epsilon[state], rng)
     }
 
     fn probabilities(&self, values: &[f64], state: usize, _sensitivity: f64, out: &mut [f64]) {
-        max_boltzmann_probabilities(values, self.epsilon[state], self.temperature, out);
+        self.explore.probabilities(values, self.epsilon[state], out);
     }
 
     fn is_finite(&self) -> bool {
