@@ -581,6 +581,41 @@ fn grid_index_is_row_major_first_dimension_most_significant() {
     assert!(seen.iter().all(|&s| s));
 }
 
+/// The documented rule, by a scan over the edges: clamped at both ends, and
+/// inside the range the number of inner edges at or below the value.
+fn bin_by_scan(grid: &GridEncoder, dim: usize, value: f64) -> usize {
+    let n = grid.bins()[dim];
+    if value <= grid.edge(dim, 0) {
+        0
+    } else if value >= grid.edge(dim, n) {
+        n - 1
+    } else {
+        (1..n).filter(|&k| grid.edge(dim, k) <= value).count()
+    }
+}
+
+proptest::proptest! {
+    /// `bin`'s guess and settling give the rule's bin: for any range and
+    /// bin count, on every edge, its neighbours a few steps away, anywhere in
+    /// the range and outside it.
+    #[test]
+    fn grid_bin_is_the_rule(
+        low in -1e3f64..1e3,
+        width in 1e-6f64..1e4,
+        bins in 1usize..60,
+        edge in 0usize..60,
+        steps in -3i64..=3,
+        uniform in -0.1f64..1.1,
+    ) {
+        let grid = GridEncoder::new(&[low], &[low + width], &[bins]).unwrap();
+        let at_edge = grid.edge(0, edge.min(bins));
+        let near_edge = (0..steps.unsigned_abs()).fold(at_edge, |x, _| if steps < 0 { x.next_down() } else { x.next_up() });
+        for value in [at_edge, near_edge, low + width * uniform] {
+            proptest::prop_assert_eq!(grid.bin(0, value), bin_by_scan(&grid, 0, value), "value {}", value);
+        }
+    }
+}
+
 #[test]
 fn grid_constructor_errors() {
     assert_eq!(GridEncoder::new(&[0.0], &[1.0], &[0]), Err(GridError::ZeroBins { dim: 0 }));

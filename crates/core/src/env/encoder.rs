@@ -94,16 +94,79 @@ pub enum GridError {
 pub struct GridEncoder {
     bins: Vec<usize>,
     num_states: usize,
-    /// Every dimension's edges 0..=bins, one dimension after the other
-    /// ([`edge`](Self::edge)), computed once: [`bin`](Self::bin) compares
-    /// with them on every step. Edge 0 is the dimension's low, edge `bins`
-    /// its high.
-    edges: Vec<f64>,
-    /// Where each dimension's edges start in `edges`.
-    edge_starts: Vec<usize>,
-    /// `bins / (high − low)` of each dimension: [`bin`](Self::bin)'s first
-    /// guess, which the edges then settle.
-    scales: Vec<f64>,
+    /// One per dimension, in order.
+    axes: Vec<Axis>,
+}
+
+/// One dimension of a [`GridEncoder`], as [`bin`](GridEncoder::bin) reads
+/// it on every step: what it needs in one place.
+#[derive(Debug, Clone, PartialEq)]
+struct Axis {
+    /// Edge 0.
+    low: f64,
+    /// Edge `bins`.
+    high: f64,
+    /// `bins / (high − low)`: the first guess of the bin, which the edges
+    /// then settle.
+    scale: f64,
+    /// The inner edges 1..bins ([`edge`](GridEncoder::edge)), computed once:
+    /// the bin of a value inside the range is the number of them at or
+    /// below it.
+    inner: Box<[f64]>,
+}
+
+impl Axis {
+    /// `bins` ≥ 1 bins over `[low, high]`, finite `low < high`.
+    fn new(low: f64, high: f64, bins: usize) -> Self {
+        // `k / bins` first ([`GridEncoder::edge`]).
+        let inner = (1..bins).map(|k| low + (high - low) * (k as f64 / bins as f64)).collect();
+        Self { low, high, scale: bins as f64 / (high - low), inner }
+    }
+
+    /// The number of bins.
+    fn bins(&self) -> usize {
+        self.inner.len() + 1
+    }
+
+    /// Edge `k`, `k` in `0..=bins` ([`GridEncoder::edge`]).
+    fn edge(&self, k: usize) -> f64 {
+        if k == 0 { self.low } else { self.inner.get(k - 1).copied().unwrap_or(self.high) }
+    }
+
+    /// The bin of `value` in this dimension, `dim` ([`GridEncoder::bin`]).
+    #[inline]
+    fn bin(&self, dim: usize, value: f64) -> usize {
+        assert!(!value.is_nan(), "grid: NaN in dimension {dim}");
+        let last = self.inner.len();
+        if value <= self.low {
+            return 0;
+        }
+        if value >= self.high {
+            return last;
+        }
+        // The arithmetic guess can be one off next to an edge; settle it
+        // against the edges themselves, so the documented rule holds exactly
+        // (and the bin does not depend on how the guess was rounded). The
+        // guess is positive and below 2^63 (there are fewer edges than
+        // that), so `as i64` truncates it as `as usize` would, in fewer
+        // instructions.
+        let mut k = (((value - self.low) * self.scale) as i64 as usize).min(last);
+        // Up while edge k + 1 is at or below the value, down while edge k is
+        // above it.
+        while let Some(&edge) = self.inner.get(k) {
+            if value < edge {
+                break;
+            }
+            k += 1;
+        }
+        while let Some(&edge) = k.checked_sub(1).and_then(|i| self.inner.get(i)) {
+            if value >= edge {
+                break;
+            }
+            k -= 1;
+        }
+        k
+    }
 }
 
 impl GridEncoder {
@@ -136,13 +199,8 @@ impl GridEncoder {
             }
             num_states = num_states.checked_mul(n).ok_or(GridError::TooManyStates)?;
         }
-        let (mut edges, mut edge_starts) = (Vec::new(), Vec::with_capacity(bins.len()));
-        for ((&low, &high), &n) in lows.iter().zip(highs).zip(bins) {
-            edge_starts.push(edges.len());
-            edges.extend((0..=n).map(|k| edge_of(low, high, n, k)));
-        }
-        let scales = lows.iter().zip(highs).zip(bins).map(|((&low, &high), &n)| n as f64 / (high - low)).collect();
-        Ok(Self { bins: bins.to_vec(), num_states, edges, edge_starts, scales })
+        let axes = lows.iter().zip(highs).zip(bins).map(|((&low, &high), &n)| Axis::new(low, high, n)).collect();
+        Ok(Self { bins: bins.to_vec(), num_states, axes })
     }
 
     /// The grid with `bins` over `env`'s
@@ -202,7 +260,7 @@ impl GridEncoder {
     pub fn edge(&self, dim: usize, k: usize) -> f64 {
         let n = self.bins[dim];
         assert!(k <= n, "grid: edge {k} of dimension {dim}, which has {n} bins");
-        self.edges[self.edge_starts[dim] + k]
+        self.axes[dim].edge(k)
     }
 
     /// The bin of `value` in dimension `dim` (clamped into the range).
@@ -221,40 +279,7 @@ impl GridEncoder {
     /// If `value` is NaN, or `dim` is not a dimension.
     #[inline]
     pub fn bin(&self, dim: usize, value: f64) -> usize {
-        assert!(!value.is_nan(), "grid: NaN in dimension {dim}");
-        let n = self.bins[dim];
-        // The dimension's edges 0..=n, from its low to its high.
-        let edges = &self.edges[self.edge_starts[dim]..][..=n];
-        let (low, high) = (edges[0], edges[n]);
-        if value <= low {
-            return 0;
-        }
-        if value >= high {
-            return n - 1;
-        }
-        // The arithmetic guess can be one off next to an edge; settle it
-        // against the edges themselves, so the documented rule holds exactly
-        // (and the bin does not depend on how the guess was rounded).
-        let mut k = ((value - low) * self.scales[dim]) as usize;
-        k = k.min(n - 1);
-        while k + 1 < n && value >= edges[k + 1] {
-            k += 1;
-        }
-        while k > 0 && value < edges[k] {
-            k -= 1;
-        }
-        k
-    }
-}
-
-/// Edge `k` of `n` bins over `[low, high]` ([`GridEncoder::edge`]).
-fn edge_of(low: f64, high: f64, n: usize, k: usize) -> f64 {
-    if k == 0 {
-        low
-    } else if k == n {
-        high
-    } else {
-        low + (high - low) * (k as f64 / n as f64)
+        self.axes[dim].bin(dim, value)
     }
 }
 
@@ -276,7 +301,11 @@ impl StateEncoder for GridEncoder {
             observation.len(),
             self.bins.len()
         );
-        observation.iter().enumerate().fold(0, |state, (dim, &value)| state * self.bins[dim] + self.bin(dim, value))
+        observation
+            .iter()
+            .zip(&self.axes)
+            .enumerate()
+            .fold(0, |state, (dim, (&value, axis))| state * axis.bins() + axis.bin(dim, value))
     }
 }
 
