@@ -412,8 +412,10 @@ fn cos_reduced(n: u32, rh: f64, rl: f64) -> f64 {
     let r_negative = rh < 0.0;
     let negate = (n == 1 || n == 2) != (odd && r_negative);
     let (rh, rl) = if r_negative { (-rh, -rl) } else { (rh, rl) };
-    // r = k/128 + th + rl, |th| <= 1/256 (th is exact).
-    let k = ((rh * 128.0 + 0.5) as usize).min(SINCOS.len() - 1);
+    // r = k/128 + th + rl, |th| <= 1/256 (th is exact). The rounding is in
+    // 0.5..102, where `as i64` truncates as `as usize` would, in fewer
+    // instructions.
+    let k = ((rh * 128.0 + 0.5) as i64 as usize).min(SINCOS.len() - 1);
     let th = rh - k as f64 * (1.0 / 128.0);
     let [ch, cl, sh, sl] = SINCOS[k].map(f64::from_bits);
     let t2 = th * th;
