@@ -12,7 +12,12 @@
 # the step loop with its per-step recording. The workloads:
 #   crawler   REC-local, alpha = 1, gamma = 0.95, lambda = 0.9 (Figure 2's cells)
 #   two-goal  the two-goal mountain car, REC-global, alpha = 0.5, gamma = 1, lambda = 0.9
-# Environment: TASKS (default "crawler two-goal"), POLICIES (default all four).
+#   learned   the crawler workload with lambda and alpha learned too (all three slots REC-local)
+#   fig2-cell Figure 2's alpha = 1, lambda = 0.9 cell as experiments/crawler.toml runs it (reward
+#             noise 1, runs of 5000 steps), from 2 and 6 runs, so each run's start is counted:
+#             the workload of the C version that set the goals
+# Environment: TASKS (default "crawler two-goal"; add learned, fig2-cell), POLICIES (default all
+# four).
 set -euo pipefail
 
 BINARY=${1:-target/release/rec-lambda}
@@ -22,7 +27,7 @@ command -v valgrind >/dev/null || { echo "valgrind is needed (apt-get install va
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# experiment TASK POLICY LENGTH: the experiment file of one run.
+# experiment TASK POLICY LENGTH: the experiment file of one run (fig2-cell: of LENGTH runs).
 experiment() {
     case $1 in
     crawler)
@@ -30,6 +35,14 @@ experiment() {
         printf 'agent = { alpha = 1.0, gamma = 0.95, lambda = 0.9 }\n'
         printf 'exploration = { policy = "%s", control = "rec-local" }\n' "$2"
         printf 'run = { runs = 1, steps = %s, curve_bin = %s }\n' "$3" "$3" ;;
+    fig2-cell)
+        printf 'name = "callgrind"\nenvironment = { kind = "crawler", reward_noise_sd = 1.0 }\n'
+        printf 'agent = { alpha = 1.0, gamma = 0.95, lambda = 0.9, trace_threshold = 0.001 }\n'
+        printf 'exploration = { policy = "%s", control = "rec-local" }\n' "$2"
+        printf 'run = { runs = %s, steps = 5000, seed = 1, curve_bin = 100 }\n' "$3" ;;
+    learned)
+        experiment crawler "$2" "$3"
+        printf '[meta.lambda]\ncontrol = "rec-local"\n[meta.alpha]\ncontrol = "rec-local"\n' ;;
     two-goal)
         printf 'name = "callgrind"\nenvironment.kind = "two-goal-mountain-car"\n'
         printf 'agent = { alpha = 0.5, gamma = 1.0, lambda = 0.9 }\n'
@@ -54,7 +67,11 @@ count() {
 
 printf '%-10s %-13s %s\n' task policy "instructions per step"
 for task in $TASKS; do
-    case $task in crawler) short=100000 long=300000 ;; *) short=100 long=300 ;; esac
+    case $task in
+    crawler | learned) short=100000 long=300000 ;;
+    fig2-cell) short=2 long=6 ;;
+    *) short=100 long=300 ;;
+    esac
     for policy in $POLICIES; do
         read -r i1 s1 < <(count "$task" "$policy" "$short")
         read -r i2 s2 < <(count "$task" "$policy" "$long")
