@@ -36,7 +36,7 @@ impl MaxBoltzmann {
 
     /// The temperature of the exploring actions.
     pub fn temperature(&self) -> f64 {
-        self.explore.temperature
+        self.explore.temperature()
     }
 }
 
@@ -62,10 +62,12 @@ impl ScaledBoltzmann {
         Ok(Self { temperature, worst_weight, weights: vec![0.0; num_actions] })
     }
 
+    /// The temperature τ.
     pub(super) fn temperature(&self) -> f64 {
         self.temperature
     }
 
+    /// The number of actions.
     pub(super) fn num_actions(&self) -> usize {
         self.weights.len()
     }
