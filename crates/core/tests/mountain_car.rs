@@ -623,6 +623,9 @@ fn grid_constructor_errors() {
     assert!(matches!(GridEncoder::new(&[0.0], &[0.0], &[2]), Err(GridError::Range { .. })));
     assert!(matches!(GridEncoder::new(&[f64::NAN], &[1.0], &[2]), Err(GridError::Range { .. })));
     assert!(matches!(GridEncoder::new(&[0.0], &[f64::INFINITY], &[2]), Err(GridError::Range { .. })));
+    // Finite ends whose difference overflows: 1e308 − (−1e308) = ∞.
+    assert!(matches!(GridEncoder::new(&[-1e308], &[1e308], &[2]), Err(GridError::Range { dim: 0, .. })));
+    assert!(GridEncoder::new(&[-8e307], &[8e307], &[2]).is_ok());
     assert!(matches!(GridEncoder::new(&[0.0], &[1.0, 2.0], &[2]), Err(GridError::Lengths { .. })));
     assert_eq!(GridEncoder::new(&[], &[], &[]), Err(GridError::NoDimensions));
     assert_eq!(GridEncoder::new(&[0.0, 0.0], &[1.0, 1.0], &[usize::MAX, 2]), Err(GridError::TooManyStates));

@@ -29,7 +29,7 @@ pub trait StateEncoder {
 /// use rec_lambda::env::{GridEncoder, GridError};
 /// let err = GridEncoder::new(&[0.0, 1.0], &[1.0, 1.0], &[4, 4]).unwrap_err();
 /// assert_eq!(err, GridError::Range { dim: 1, low: 1.0, high: 1.0 });
-/// assert_eq!(err.to_string(), "grid: dimension 1 has low = 1, high = 1; it needs finite low < high");
+/// assert_eq!(err.to_string(), "grid: dimension 1 has low = 1, high = 1; it needs finite low < high, with a finite high − low");
 /// ```
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum GridError {
@@ -52,8 +52,11 @@ pub enum GridError {
         /// The dimension, from 0.
         dim: usize,
     },
-    /// A dimension whose range is empty or not finite.
-    #[error("grid: dimension {dim} has low = {low}, high = {high}; it needs finite low < high")]
+    /// A dimension whose range is empty or not finite (its ends, or their
+    /// difference, which the edges are computed from).
+    #[error(
+        "grid: dimension {dim} has low = {low}, high = {high}; it needs finite low < high, with a finite high − low"
+    )]
     Range {
         /// The dimension, from 0.
         dim: usize,
@@ -193,8 +196,9 @@ impl GridEncoder {
             if n == 0 {
                 return Err(GridError::ZeroBins { dim });
             }
-            // Written so that NaN fails too.
-            if !(low.is_finite() && high.is_finite() && low < high) {
+            // Written so that NaN fails too. A width beyond f64::MAX would make
+            // every inner edge infinite, and every value bin 0.
+            if !(low.is_finite() && high.is_finite() && low < high && (high - low).is_finite()) {
                 return Err(GridError::Range { dim, low, high });
             }
             num_states = num_states.checked_mul(n).ok_or(GridError::TooManyStates)?;
