@@ -13,9 +13,9 @@
 #   crawler   REC-local, alpha = 1, gamma = 0.95, lambda = 0.9 (Figure 2's cells)
 #   two-goal  the two-goal mountain car, REC-global, alpha = 0.5, gamma = 1, lambda = 0.9
 #   learned   the crawler workload with lambda and alpha learned too (all three slots REC-local)
-#   fig2-cell Figure 2's alpha = 1, lambda = 0.9 cell as experiments/crawler.toml runs it (reward
-#             noise 1, runs of 5000 steps), from 2 and 6 runs, so each run's start is counted:
-#             the workload of the C version that set the goals
+#   fig2-cell Figure 2's alpha = 1, lambda = 0.9 cell: experiments/crawler.toml itself (reward
+#             noise 1, runs of 5000 steps) with --set, from 2 and 6 runs, so each run's start is
+#             counted: the workload of the C version that set the goals
 # Environment: TASKS (default "crawler two-goal"; add learned, fig2-cell), POLICIES (default all
 # four).
 set -euo pipefail
@@ -24,10 +24,11 @@ BINARY=${1:-target/release/rec-lambda}
 TASKS=${TASKS:-crawler two-goal}
 POLICIES=${POLICIES:-egreedy softmax mbe vdbe-softmax}
 command -v valgrind >/dev/null || { echo "valgrind is needed (apt-get install valgrind)" >&2; exit 1; }
+figure2=$(dirname "$0")/../experiments/crawler.toml
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# experiment TASK POLICY LENGTH: the experiment file of one run (fig2-cell: of LENGTH runs).
+# experiment TASK POLICY LENGTH: the experiment file of one run.
 experiment() {
     case $1 in
     crawler)
@@ -35,11 +36,6 @@ experiment() {
         printf 'agent = { alpha = 1.0, gamma = 0.95, lambda = 0.9 }\n'
         printf 'exploration = { policy = "%s", control = "rec-local" }\n' "$2"
         printf 'run = { runs = 1, steps = %s, curve_bin = %s }\n' "$3" "$3" ;;
-    fig2-cell)
-        printf 'name = "callgrind"\nenvironment = { kind = "crawler", reward_noise_sd = 1.0 }\n'
-        printf 'agent = { alpha = 1.0, gamma = 0.95, lambda = 0.9, trace_threshold = 0.001 }\n'
-        printf 'exploration = { policy = "%s", control = "rec-local" }\n' "$2"
-        printf 'run = { runs = %s, steps = 5000, seed = 1, curve_bin = 100 }\n' "$3" ;;
     learned)
         experiment crawler "$2" "$3"
         printf '[meta.lambda]\ncontrol = "rec-local"\n[meta.alpha]\ncontrol = "rec-local"\n' ;;
@@ -52,13 +48,19 @@ experiment() {
     esac
 }
 
-# count TASK POLICY LENGTH: prints "instructions agent_steps".
+# count TASK POLICY LENGTH: prints "instructions agent_steps" (fig2-cell: LENGTH runs).
 count() {
     local dir=$work/$1-$2-$3
     mkdir -p "$dir"
-    experiment "$1" "$2" "$3" >"$dir/x.toml"
+    local args
+    if [[ $1 == fig2-cell ]]; then
+        args=("$figure2" --runs "$3" --set agent.alpha=1.0 --set agent.lambda=0.9 --set "exploration.policy=$2")
+    else
+        experiment "$1" "$2" "$3" >"$dir/x.toml"
+        args=("$dir/x.toml")
+    fi
     valgrind --tool=callgrind --callgrind-out-file="$dir/out.cg" \
-        "$BINARY" run "$dir/x.toml" --threads 1 --out "$dir/out" >/dev/null 2>"$dir/valgrind.log"
+        "$BINARY" run "${args[@]}" --threads 1 --out "$dir/out" >/dev/null 2>"$dir/valgrind.log"
     local instructions steps
     instructions=$(awk '/^summary:/ { print $2; exit }' "$dir/out.cg")
     steps=$(awk -F': ' '/"agent_steps"/ { gsub(/,/, "", $2); print $2; exit }' "$dir/out/timing.json")
