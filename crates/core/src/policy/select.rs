@@ -117,6 +117,11 @@ fn weight(x: f64) -> f64 {
     if x <= EXP_ZERO { 0.0 } else { exp(x) }
 }
 
+/// From this temperature on, every argument `(scaled − 1)/τ` of a scaled
+/// weight is at least −2/τ ≥ −256: inside `exp`'s fast path (|x| < 512), with
+/// room for the rounding of the quotient.
+const FAST_EXP_TEMPERATURE: f64 = 1.0 / 128.0;
+
 /// Boltzmann weights over the values scaled to [−1, 1]:
 /// `2·(Q − min)/(max − min) − 1`, all equal when `max == min` (MODEL.md §2).
 /// `worst_weight` is [`scaled_weight`]`(−1, temperature)`, the weight of the
@@ -128,6 +133,30 @@ pub(super) fn scaled_boltzmann_weights(
     worst_weight: f64,
     weights: &mut [f64],
 ) -> f64 {
+    // The weights of the other values are exp((scaled − 1)/τ) with scaled in
+    // [−1, 1] (or NaN). At the temperatures in use the argument is in exp's
+    // fast path, which is then called without exp's range test: the same
+    // bits (robot: MBE 383 → 375, VDBE-Softmax 546 → 541 instructions a
+    // step). At smaller ones `scaled_weight` keeps the test and the cut at
+    // `EXP_ZERO`, out of the step loop.
+    if temperature >= FAST_EXP_TEMPERATURE {
+        weights_of_scaled(values, worst_weight, weights, |scaled| crate::math::exp_fast((scaled - 1.0) / temperature))
+    } else {
+        cold_scaled_boltzmann_weights(values, temperature, worst_weight, weights)
+    }
+}
+
+/// [`scaled_boltzmann_weights`] below [`FAST_EXP_TEMPERATURE`].
+#[cold]
+#[inline(never)]
+fn cold_scaled_boltzmann_weights(values: &[f64], temperature: f64, worst_weight: f64, weights: &mut [f64]) -> f64 {
+    weights_of_scaled(values, worst_weight, weights, |scaled| scaled_weight(scaled, temperature))
+}
+
+/// [`scaled_boltzmann_weights`] with `weight(scaled)` the weight of a value
+/// that is neither a greatest nor a least one.
+#[inline(always)]
+fn weights_of_scaled(values: &[f64], worst_weight: f64, weights: &mut [f64], weight: impl Fn(f64) -> f64) -> f64 {
     // Halved before subtracting, so max − min cannot overflow for finite
     // values; halving is exact (but for subnormals), so the ratio has the
     // same bits as the unhalved formula whenever that one is finite.
@@ -145,13 +174,15 @@ pub(super) fn scaled_boltzmann_weights(
     let mut sum = 0.0;
     for (w, &q) in weights.iter_mut().zip(values) {
         let half = q / 2.0;
-        // Shifted by the scaled maximum, 1, as in `boltzmann_weights`.
+        // Shifted by the scaled maximum, 1, as in `boltzmann_weights`. A
+        // value between the least and the greatest scales into [−1, 1]:
+        // worst ≤ half < best, so 0 ≤ (half − worst)/range ≤ 1 after rounding.
         *w = if half == best {
             1.0
         } else if half == worst_key {
             worst_weight
         } else {
-            scaled_weight(2.0 * (half - worst) / range - 1.0, temperature)
+            weight(2.0 * (half - worst) / range - 1.0)
         };
         sum += *w;
     }
@@ -201,7 +232,7 @@ pub(super) fn mix_with_greedy(values: &[f64], epsilon: f64, out: &mut [f64]) {
 mod tests {
     use proptest::prelude::*;
 
-    use super::{best_bits, best_bits_each, scaled_boltzmann_weights, scaled_weight};
+    use super::{FAST_EXP_TEMPERATURE, best_bits, best_bits_each, scaled_boltzmann_weights, scaled_weight};
 
     /// A value of a row: mostly a few values that tie, and ±0, NaN and ±∞.
     fn value() -> impl Strategy<Value = f64> {
@@ -228,6 +259,36 @@ mod tests {
         }
     }
 
+    /// The weights and their sum by MODEL.md §2's formula, each weight with
+    /// `exp`'s range test: what `scaled_boltzmann_weights` must give.
+    fn formula_weights(values: &[f64], temperature: f64) -> (Vec<f64>, f64) {
+        let best = values.iter().copied().fold(f64::NEG_INFINITY, |b, q| if q > b { q } else { b }) / 2.0;
+        let worst = values.iter().copied().fold(f64::INFINITY, f64::min) / 2.0;
+        let range = best - worst;
+        let weights: Vec<f64> = values
+            .iter()
+            .map(|&q| match q / 2.0 {
+                _ if range == 0.0 => 1.0,
+                half if half == best => 1.0,
+                half => scaled_weight(2.0 * (half - worst) / range - 1.0, temperature),
+            })
+            .collect();
+        let sum = if range == 0.0 { values.len() as f64 } else { weights.iter().sum() };
+        (weights, sum)
+    }
+
+    /// Whether `scaled_boltzmann_weights` gives the formula's bits.
+    fn check_against_formula(values: &[f64], temperature: f64) -> Result<(), TestCaseError> {
+        let mut weights = vec![0.0; values.len()];
+        let worst_weight = scaled_weight(-1.0, temperature);
+        let sum = scaled_boltzmann_weights(values, temperature, worst_weight, &mut weights);
+        let (want, want_sum) = formula_weights(values, temperature);
+        let bits = |v: &[f64]| v.iter().map(|w| w.to_bits()).collect::<Vec<_>>();
+        prop_assert_eq!(bits(&weights), bits(&want), "{:?} at temperature {:e}", values, temperature);
+        prop_assert_eq!(sum.to_bits(), want_sum.to_bits());
+        Ok(())
+    }
+
     proptest! {
         /// The least values' weight, computed once, has the bits of the
         /// formula that every other weight takes: for ties at the least
@@ -237,25 +298,23 @@ mod tests {
             values in prop::collection::vec(value(), 1..=8),
             temperature in prop_oneof![Just(1.0), 1e-3f64..1e3, Just(1e-300)],
         ) {
-            let mut weights = vec![0.0; values.len()];
-            let worst_weight = scaled_weight(-1.0, temperature);
-            let sum = scaled_boltzmann_weights(&values, temperature, worst_weight, &mut weights);
-            // MODEL.md §2, each weight from the formula.
-            let best = values.iter().copied().fold(f64::NEG_INFINITY, |b, q| if q > b { q } else { b }) / 2.0;
-            let worst = values.iter().copied().fold(f64::INFINITY, f64::min) / 2.0;
-            let range = best - worst;
-            let want: Vec<f64> = values
-                .iter()
-                .map(|&q| match q / 2.0 {
-                    _ if range == 0.0 => 1.0,
-                    half if half == best => 1.0,
-                    half => scaled_weight(2.0 * (half - worst) / range - 1.0, temperature),
-                })
-                .collect();
-            let want_sum = if range == 0.0 { values.len() as f64 } else { want.iter().sum() };
-            let bits = |v: &[f64]| v.iter().map(|w| w.to_bits()).collect::<Vec<_>>();
-            prop_assert_eq!(bits(&weights), bits(&want));
-            prop_assert_eq!(sum.to_bits(), want_sum.to_bits());
+            check_against_formula(&values, temperature)?;
+        }
+    }
+
+    /// On both sides of `FAST_EXP_TEMPERATURE` every weight has the
+    /// formula's bits: rows whose middle values scale to just above −1 (the
+    /// least argument, about −2/τ: −256 at the edge, −2000 at τ = 0.001,
+    /// where `exp` gives 0), to about 0 and to just below 1.
+    #[test]
+    fn the_weights_are_the_formulas_on_both_sides_of_the_fast_path() {
+        let edge = FAST_EXP_TEMPERATURE;
+        let temperatures = [edge, f64::from_bits(edge.to_bits() - 1), edge / 2.0, 1.0 / 300.0, 1e-3, 1e-5, 1.0, 50.0];
+        let rows = [[0.0, 1e-12, 0.5, 1.0], [-3.0, -3.0 + 1e-9, 1.0 - 1e-15, 1.0], [2.0, 7.0, 7.0 - 1e-13, 2.5]];
+        for temperature in temperatures {
+            for row in &rows {
+                check_against_formula(row, temperature).unwrap();
+            }
         }
     }
 
