@@ -305,7 +305,7 @@ mod tests {
     /// On both sides of `FAST_EXP_TEMPERATURE` every weight has the
     /// formula's bits: rows whose middle values scale to just above −1 (the
     /// least argument, about −2/τ: −256 at the edge, −2000 at τ = 0.001,
-    /// where `exp` gives 0), to about 0 and to just below 1.
+    /// where the weight is 0), to about 0 and to just below 1.
     #[test]
     fn the_weights_are_the_formulas_on_both_sides_of_the_fast_path() {
         let edge = FAST_EXP_TEMPERATURE;
