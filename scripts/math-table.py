@@ -109,7 +109,9 @@ ARM_EXP_TAB = {
 
 EXP_N = 128
 SINCOS_STEPS = 128  # table points k/128
-SINCOS_LAST = 101  # round(128 * (pi/4 + eps)) <= 101
+# k <= round(128 * (pi/4 + eps)) = 101 after the reduction by pi/2, and
+# k <= 512 on cos's near path (|x| < 4), which does without it.
+SINCOS_LAST = 512
 
 
 def exp_table():
@@ -172,7 +174,7 @@ def tables_text() -> str:
         out.append(f"    0x{t:016x},")
     out.append("];")
     out.append("")
-    out.append("/// cos(k/128) and sin(k/128), k = 0..=101, as double-doubles:")
+    out.append(f"/// cos(k/128) and sin(k/128), k = 0..={SINCOS_LAST}, as double-doubles:")
     out.append("/// `[cos hi, cos lo, sin hi, sin lo]` (bits).")
     out.append(f"static SINCOS: [[u64; 4]; {SINCOS_LAST + 1}] = [")
     for ch, cl, sh, sl in sincos_table():
@@ -288,6 +290,13 @@ def cos_arguments():
         xs += [to_double(k * mp.pi / 2)]
     # the double nearest to a multiple of pi/2 (Muller, Elementary Functions, 11.2)
     xs += [math.ldexp(6381956970095103, 797), -math.ldexp(6381956970095103, 797)]
+    # the near path's hard cases (|x| < 4, no reduction): cos x within 3e-6 ulp
+    # of a midpoint between two doubles, the closest of 1.2e6 random arguments
+    xs += [
+        2.626498868011765, 3.3515491923875027, 3.530334543356072, 1.8850197097045789,
+        3.1160398134900875, 1.8922809715135207, 1.2115596130638595, 0.946792377110123,
+        1.2862680307829166, 0.6319932311928166, 3.7804598675796885, 0.8780611094076726
+    ]
     xs += [math.inf, -math.inf, math.nan]
     rng = random.Random(20240614)
     xs += [rng.uniform(-3.6, 1.8) for _ in range(150)]
