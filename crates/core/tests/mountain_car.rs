@@ -610,7 +610,7 @@ proptest::proptest! {
         let grid = GridEncoder::new(&[low], &[low + width], &[bins]).unwrap();
         let at_edge = grid.edge(0, edge.min(bins));
         let near_edge = (0..steps.unsigned_abs()).fold(at_edge, |x, _| if steps < 0 { x.next_down() } else { x.next_up() });
-        for value in [at_edge, near_edge, low + width * uniform] {
+        for value in [at_edge, near_edge, low + width * uniform, f64::INFINITY, f64::NEG_INFINITY, f64::MAX, -f64::MAX] {
             proptest::prop_assert_eq!(grid.bin(0, value), bin_by_scan(&grid, 0, value), "value {}", value);
         }
     }
@@ -631,6 +631,24 @@ fn grid_constructor_errors() {
     assert_eq!(GridEncoder::new(&[0.0, 0.0], &[1.0, 1.0], &[usize::MAX, 2]), Err(GridError::TooManyStates));
     let err = GridEncoder::new(&[0.0], &[1.0], &[0]).unwrap_err();
     assert_eq!(err.to_string(), "grid: dimension 0 has 0 bins; it needs at least 1");
+    // Doubles next to 1e16 are 2 apart: 8 bins over [1e16, 1e16 + 4] would
+    // have equal edges (1e16 + 0.5 rounds to 1e16), 2 bins do not.
+    let err = GridEncoder::new(&[0.0, 1e16], &[1.0, 1e16 + 4.0], &[2, 8]).unwrap_err();
+    assert_eq!(err, GridError::Unresolvable { dim: 1, low: 1e16, high: 1e16 + 4.0, bins: 8 });
+    assert_eq!(
+        err.to_string(),
+        "grid: dimension 1 cuts [10000000000000000, 10000000000000004] into 8 bins, narrower than f64 can tell apart \
+         there (two edges are equal); it needs fewer bins or a wider range"
+    );
+    let two = GridEncoder::new(&[1e16], &[1e16 + 4.0], &[2]).unwrap();
+    assert_eq!([two.bin(0, 1e16), two.bin(0, 1e16 + 2.0), two.bin(0, 1e16 + 4.0)], [0, 1, 1]);
+    // Nor may an inner edge reach `high`: 3 bins over [1, 1 + 3 ulp] are an
+    // ulp each and fine, over [1, 1 + 2 ulp] two edges meet.
+    assert!(GridEncoder::new(&[1.0], &[1.0 + 3.0 * f64::EPSILON], &[3]).is_ok());
+    assert!(matches!(
+        GridEncoder::new(&[1.0], &[1.0 + 2.0 * f64::EPSILON], &[3]),
+        Err(GridError::Unresolvable { dim: 0, bins: 3, .. })
+    ));
 }
 
 #[test]

@@ -65,6 +65,22 @@ pub enum GridError {
         /// Its high end.
         high: f64,
     },
+    /// A dimension whose bins are narrower than f64 resolves there: two of
+    /// its edges are the same double, so a bin would be empty.
+    #[error(
+        "grid: dimension {dim} cuts [{low}, {high}] into {bins} bins, narrower than f64 can tell apart there \
+         (two edges are equal); it needs fewer bins or a wider range"
+    )]
+    Unresolvable {
+        /// The dimension, from 0.
+        dim: usize,
+        /// Its low end.
+        low: f64,
+        /// Its high end.
+        high: f64,
+        /// Its bin count.
+        bins: usize,
+    },
     /// The product of the bin counts overflows `usize`.
     #[error("grid: the number of states overflows")]
     TooManyStates,
@@ -112,9 +128,9 @@ struct Axis {
     /// `bins / (high − low)`: the first guess of the bin, which the edges
     /// then settle.
     scale: f64,
-    /// The inner edges 1..bins ([`edge`](GridEncoder::edge)), computed once:
-    /// the bin of a value inside the range is the number of them at or
-    /// below it.
+    /// The inner edges 1..bins ([`edge`](GridEncoder::edge)), computed once,
+    /// strictly increasing between `low` and `high`: the bin of a value is
+    /// the number of them at or below it.
     inner: Box<[f64]>,
 }
 
@@ -124,6 +140,14 @@ impl Axis {
         // `k / bins` first ([`GridEncoder::edge`]).
         let inner = (1..bins).map(|k| low + (high - low) * (k as f64 / bins as f64)).collect();
         Self { low, high, scale: bins as f64 / (high - low), inner }
+    }
+
+    /// Whether every edge, `low` and `high` included, is above the one
+    /// before it (else some bin is empty, and [`bin`](Self::bin)'s clamping
+    /// would disagree with the rule).
+    fn edges_increase(&self) -> bool {
+        let edges = || std::iter::once(self.low).chain(self.inner.iter().copied());
+        edges().zip(edges().skip(1).chain([self.high])).all(|(a, b)| a < b)
     }
 
     /// The number of bins.
@@ -141,19 +165,14 @@ impl Axis {
     fn bin(&self, dim: usize, value: f64) -> usize {
         assert!(!value.is_nan(), "grid: NaN in dimension {dim}");
         let last = self.inner.len();
-        if value <= self.low {
-            return 0;
-        }
-        if value >= self.high {
-            return last;
-        }
         // The arithmetic guess can be one off next to an edge; settle it
         // against the edges themselves, so the documented rule holds exactly
-        // (and the bin does not depend on how the guess was rounded). The
-        // guess is positive and below 2^63 (there are fewer edges than
-        // that), so `as i64` truncates it as `as usize` would, in fewer
-        // instructions.
-        let mut k = (((value - self.low) * self.scale) as i64 as usize).min(last);
+        // (and the bin does not depend on how the guess was rounded). That
+        // settling also clamps: the edges increase strictly from `low` to
+        // `high`, so a value at or below `low` stays in bin 0 and one at or
+        // above `high` climbs to the last, with no tests of their own. `as
+        // i64` truncates toward 0 and saturates (±∞ included).
+        let mut k = ((((value - self.low) * self.scale) as i64).max(0) as usize).min(last);
         // Up while edge k + 1 is at or below the value, down while edge k is
         // above it.
         while let Some(&edge) = self.inner.get(k) {
@@ -175,8 +194,9 @@ impl Axis {
 impl GridEncoder {
     /// The grid with `bins[d]` bins over `[lows[d], highs[d]]` in dimension
     /// `d`. Refused for lists of different lengths, no dimensions, a bin
-    /// count of 0, a range with `low ≥ high` or a non-finite end, or more
-    /// states than `usize` holds.
+    /// count of 0, a range with `low ≥ high` or a non-finite end, bins too
+    /// narrow for f64 to tell their edges apart, or more states than `usize`
+    /// holds.
     ///
     /// ```
     /// use rec_lambda::env::{GridEncoder, GridError};
@@ -203,7 +223,11 @@ impl GridEncoder {
             }
             num_states = num_states.checked_mul(n).ok_or(GridError::TooManyStates)?;
         }
-        let axes = lows.iter().zip(highs).zip(bins).map(|((&low, &high), &n)| Axis::new(low, high, n)).collect();
+        let axes: Vec<Axis> =
+            lows.iter().zip(highs).zip(bins).map(|((&low, &high), &n)| Axis::new(low, high, n)).collect();
+        if let Some((dim, axis)) = axes.iter().enumerate().find(|(_, axis)| !axis.edges_increase()) {
+            return Err(GridError::Unresolvable { dim, low: axis.low, high: axis.high, bins: axis.bins() });
+        }
         Ok(Self { bins: bins.to_vec(), num_states, axes })
     }
 
