@@ -308,10 +308,13 @@ pub fn cos(x: f64) -> f64 {
 #[inline(always)]
 fn cos_near(x: f64) -> Option<f64> {
     debug_assert!((COS_TINY..COS_NEAR).contains(&x), "cos_near({x:e})");
-    // x * 128 + 0.5 < 512.5, so k <= 512, the table's last entry; `as i64`
-    // truncates as `as usize` would, in fewer instructions.
-    let k = ((x * 128.0 + 0.5) as i64 as usize).min(SINCOS.len() - 1);
-    let t = x - k as f64 * (1.0 / 128.0);
+    // k = round(128 x) < 512.5, in the low bits of the sum (as in `exp`),
+    // without a float-to-integer conversion and its saturation; k <= 512,
+    // the table's last entry. (A tie goes to the even k: |t| = 1/256 either
+    // way.)
+    let shifted = x * 128.0 + EXP_SHIFT;
+    let k = ((shifted.to_bits() & 0x3ff) as usize).min(SINCOS.len() - 1);
+    let t = x - (shifted - EXP_SHIFT) * (1.0 / 128.0);
     let [ch, cl, sh, sl] = SINCOS[k].map(f64::from_bits);
     let (pc, ps) = taylor_tails(t);
     let (p, pe) = two_prod(sh, t);
