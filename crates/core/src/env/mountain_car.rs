@@ -50,14 +50,24 @@ impl Physics {
     #[inline]
     fn step(&self, position: f64, velocity: f64, push: f64) -> (f64, f64) {
         let mut velocity = velocity + (push * self.force + crate::math::cos(3.0 * position) * -self.gravity);
-        velocity = velocity.clamp(-self.max_speed, self.max_speed);
-        let position = (position + velocity).clamp(self.min_position, self.max_position);
+        velocity = clip(velocity, -self.max_speed, self.max_speed);
+        let position = clip(position + velocity, self.min_position, self.max_position);
         // The left wall is inelastic: the car stops dead against it.
         if position == self.min_position && velocity < 0.0 {
             velocity = 0.0;
         }
         (position, velocity)
     }
+}
+
+/// `x.clamp(low, high)` without `clamp`'s check that `low ≤ high` on every
+/// step: the physics' bounds are checked once, when it is built.
+#[inline(always)]
+fn clip(x: f64, low: f64, high: f64) -> f64 {
+    debug_assert!(low <= high, "clip to [{low}, {high}]");
+    // `clamp`'s own order of comparisons, so NaN passes through as there.
+    let x = if x < low { low } else { x };
+    if x > high { high } else { x }
 }
 
 /// Gymnasium's `MountainCar-v0`, computed in f64: an under-powered car in a
