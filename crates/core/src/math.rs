@@ -74,7 +74,7 @@
 //!   near path below, which took ours from 23.3 to 14.4 ns without changing a
 //!   bit) gives the same, and the mountain car agrees with Gymnasium on glibc
 //!   wherever glibc rounds correctly (99.86% of the car's arguments). The
-//!   price: the car calls `cos` once a step, about 100 of the 585
+//!   price: the car calls `cos` once a step, about 90 of the 558
 //!   instructions of a two-goal car's ε-greedy step (callgrind);
 //! * a crate's bits are those of a version: `libm` has been replacing
 //!   routines by correctly rounded ports, and a semver-compatible update
