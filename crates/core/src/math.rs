@@ -239,6 +239,22 @@ fn exp_special(x: f64) -> f64 {
     f64::MIN_POSITIVE * y
 }
 
+// ---- clip ---------------------------------------------------------------------
+
+/// `x` clipped into `[low, high]`: REC's bound[·] (Eq. 8-10) and the
+/// mountain car's clips. Unlike `f64::clamp` it does not re-check
+/// `low ≤ high` on every step (the bounds are validated once, when their
+/// owner is built; a `debug_assert` keeps the check in tests); like it, it
+/// compares in the same order and lets a NaN through, to be detected, not
+/// hidden. Two selects, no branch (they compile to `maxsd` and `minsd`): a
+/// drawn θ's clip is taken at random.
+#[inline(always)]
+pub(crate) fn clip(x: f64, low: f64, high: f64) -> f64 {
+    debug_assert!(low <= high, "clip to [{low}, {high}]");
+    let x = if x < low { low } else { x };
+    if x > high { high } else { x }
+}
+
 // ---- cos ----------------------------------------------------------------------
 
 /// Below this |x|, cos x rounds to 1.

@@ -4,6 +4,9 @@ use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
+// The paper's bound[·].
+use crate::math::clip as bound;
+
 /// How REC scales the advantage `ρ − ρ̄` before it moves μ and σ
 /// (docs/MODEL.md §7).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -175,15 +178,4 @@ impl GaussianReinforce {
         // Eq. 12 / A1:36
         self.baseline += step_size * advantage;
     }
-}
-
-/// The paper's bound[·]: `x` clipped into `[low, high]`. Unlike
-/// `f64::clamp` it does not re-check `low ≤ high` on every step (settings are
-/// validated once); like it, it lets a NaN through, to be detected, not hidden.
-/// Two selects, no branch (they compile to `maxsd` and `minsd`): the clip of
-/// a drawn θ is taken at random.
-#[inline(always)]
-fn bound(x: f64, low: f64, high: f64) -> f64 {
-    let x = if x < low { low } else { x };
-    if x > high { high } else { x }
 }

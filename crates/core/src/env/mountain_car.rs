@@ -11,6 +11,7 @@ use rand::{Rng, RngExt};
 use super::continuous::{ContinuousEnvironment, ObservationError, StepOutcome, check_observation};
 use crate::ParameterError;
 use crate::error::Range;
+use crate::math::clip;
 
 /// The model document's tabular grid for both mountain cars: 20 position bins × 20
 /// velocity bins over the observation bounds, 400 states.
@@ -58,16 +59,6 @@ impl Physics {
         }
         (position, velocity)
     }
-}
-
-/// `x.clamp(low, high)` without `clamp`'s check that `low ≤ high` on every
-/// step: the physics' bounds are checked once, when it is built.
-#[inline(always)]
-fn clip(x: f64, low: f64, high: f64) -> f64 {
-    debug_assert!(low <= high, "clip to [{low}, {high}]");
-    // `clamp`'s own order of comparisons, so NaN passes through as there.
-    let x = if x < low { low } else { x };
-    if x > high { high } else { x }
 }
 
 /// Gymnasium's `MountainCar-v0`, computed in f64: an under-powered car in a
