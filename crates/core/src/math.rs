@@ -305,9 +305,8 @@ pub fn cos(x: f64) -> f64 {
 /// rounding test cannot tell: the sum `hi + lo` is within 2^-66 of the exact
 /// value.
 ///
-/// With `x = k/128 + t`, `|t| <= 1/256` (t is exact: x and k/128 are within a
-/// factor of 2 of each other, or k = 0), C = cos(k/128), S = sin(k/128) from
-/// the table:
+/// With `x = k/128 + t` ([`table_point`]), C = cos(k/128), S = sin(k/128)
+/// from the table:
 ///   cos x = C - S t - C (1 - cos t) - S (sin t - t).
 /// `S t` is exact (Dekker's product) and its sum with C too (Knuth's, which
 /// holds when C is smaller than `S t`, next to pi/2). The error, in units of
@@ -324,13 +323,7 @@ pub fn cos(x: f64) -> f64 {
 #[inline(always)]
 fn cos_near(x: f64) -> Option<f64> {
     debug_assert!((COS_TINY..COS_NEAR).contains(&x), "cos_near({x:e})");
-    // k = round(128 x) < 512.5, in the low bits of the sum (as in `exp`),
-    // without a float-to-integer conversion and its saturation; k <= 512,
-    // the table's last entry. (A tie goes to the even k: |t| = 1/256 either
-    // way.)
-    let shifted = x * 128.0 + EXP_SHIFT;
-    let k = ((shifted.to_bits() & 0x3ff) as usize).min(SINCOS.len() - 1);
-    let t = x - (shifted - EXP_SHIFT) * (1.0 / 128.0);
+    let (k, t) = table_point(x);
     let [ch, cl, sh, sl] = SINCOS[k].map(f64::from_bits);
     let (pc, ps) = taylor_tails(t);
     let (p, pe) = two_prod(sh, t);
@@ -340,6 +333,20 @@ fn cos_near(x: f64) -> Option<f64> {
     // round alike, so does the exact value.
     let up = hi + (lo + COS_NEAR_ERROR);
     (up == hi + (lo - COS_NEAR_ERROR)).then_some(up)
+}
+
+/// The table point nearest to `x`, 0 <= x < 4: `x = k/128 + t` with
+/// k = round(128 x) and |t| <= 1/256, `t` exact (x and k/128 are within a
+/// factor of 2 of each other, or k = 0). A tie goes to the even k: |t| =
+/// 1/256 either way.
+#[inline(always)]
+fn table_point(x: f64) -> (usize, f64) {
+    // k is in the low bits of the sum (as in `exp`), without a
+    // float-to-integer conversion and its saturation; k <= 512, the table's
+    // last entry.
+    let shifted = x * 128.0 + EXP_SHIFT;
+    let k = ((shifted.to_bits() & 0x3ff) as usize).min(SINCOS.len() - 1);
+    (k, x - (shifted - EXP_SHIFT) * (1.0 / 128.0))
 }
 
 /// `1 - cos t` and `sin t - t` for |t| <= 1/256 (a little more after a
@@ -506,11 +513,8 @@ fn cos_reduced(n: u32, rh: f64, rl: f64) -> f64 {
     let r_negative = rh < 0.0;
     let negate = (n == 1 || n == 2) != (odd && r_negative);
     let (rh, rl) = if r_negative { (-rh, -rl) } else { (rh, rl) };
-    // r = k/128 + th + rl, |th| <= 1/256 (th is exact). The rounding is in
-    // 0.5..102, where `as i64` truncates as `as usize` would, in fewer
-    // instructions.
-    let k = ((rh * 128.0 + 0.5) as i64 as usize).min(SINCOS.len() - 1);
-    let th = rh - k as f64 * (1.0 / 128.0);
+    // r = k/128 + th + rl, k <= 101.
+    let (k, th) = table_point(rh);
     let [ch, cl, sh, sl] = SINCOS[k].map(f64::from_bits);
     let (pc, ps) = taylor_tails(th);
     // With C = cos(k/128), S = sin(k/128), t = th + rl:
