@@ -13,10 +13,13 @@
 //! The functions here use only IEEE 754 binary64 additions, subtractions,
 //! multiplications and comparisons, rounded to nearest (divisions only of
 //! constants, folded at compile time), and integer operations, in a fixed
-//! order. Nothing here calls `mul_add`, an FMA, the platform's libm or another
-//! intrinsic, and Rust never fuses `a * b + c` into an FMA on its own (it does
-//! not contract floating-point expressions; only an explicit `mul_add` is
-//! fused), so every expression is evaluated exactly as written and the
+//! order. Nothing here calls `mul_add`, an FMA or the platform's libm; the
+//! only intrinsics are SSE2's packed additions, subtractions and
+//! multiplications on x86-64 (two `exp`s at once, for the policies), which
+//! are the same IEEE 754 operations two at a time. Rust never fuses
+//! `a * b + c` into an FMA on its own (it does not contract floating-point
+//! expressions; only an explicit `mul_add` is fused), so every expression
+//! is evaluated exactly as written and the
 //! results are the same bits on every target whose `f64` arithmetic is
 //! IEEE 754: all tier-1 targets, x86-64 with or without FMA, AArch64,
 //! WebAssembly. (Not x87-only targets such as `i586`, where Rust's own `f64`
@@ -168,6 +171,9 @@ pub fn exp(x: f64) -> f64 {
     exp_fast(x)
 }
 
+/// [`exp_fast`] takes arguments of magnitude below this.
+pub(crate) const EXP_FAST_LIMIT: f64 = 512.0;
+
 /// [`exp`] for −512 < x < 512 without its range test, for a caller whose own
 /// test already bounds x (a Boltzmann weight, VDBE's Eq. 7): the same bits.
 /// It is `exp`'s fast path, which for |x| < 2^-54 (where `exp` answers
@@ -175,10 +181,63 @@ pub fn exp(x: f64) -> f64 {
 /// of x. NaN stays NaN; other x give nonsense, not undefined behaviour.
 #[inline(always)]
 pub(crate) fn exp_fast(x: f64) -> f64 {
-    debug_assert!(x.abs() < 512.0 || x.is_nan(), "exp_fast({x})");
+    debug_assert!(x.abs() < EXP_FAST_LIMIT || x.is_nan(), "exp_fast({x})");
     let (tmp, sbits, _) = exp_reduced(x);
     let scale = f64::from_bits(sbits);
     scale + scale * tmp
+}
+
+/// [`exp_fast`] of two arguments at once: the same operations in the same
+/// order, so the same bits, lane by lane. On x86-64 they are SSE2's packed
+/// forms (`mulpd`, `addpd`, ...: the same IEEE 754 operations, two at a
+/// time), which take about half the instructions of two calls (a Boltzmann
+/// weight pair, two of VDBE's Eq. 7 novelties); elsewhere, two calls.
+#[inline(always)]
+pub(crate) fn exp_fast_pair(x: [f64; 2]) -> [f64; 2] {
+    #[cfg(target_arch = "x86_64")]
+    {
+        exp_fast_pair_sse2(x)
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        x.map(exp_fast)
+    }
+}
+
+/// [`exp_reduced`] and [`exp_fast`]'s last line, in SSE2's two lanes.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn exp_fast_pair_sse2(x: [f64; 2]) -> [f64; 2] {
+    use std::arch::x86_64::{
+        __m128d, _mm_add_epi64, _mm_add_pd, _mm_castpd_si128, _mm_castsi128_pd, _mm_cvtsi128_si64, _mm_mul_pd,
+        _mm_set_epi64x, _mm_set_pd, _mm_set1_pd, _mm_slli_epi64, _mm_storeu_pd, _mm_sub_pd, _mm_unpackhi_epi64,
+    };
+    // SAFETY: SSE2 is part of every x86-64 target; `storeu` writes the two
+    // lanes into `y`, which has room for them (and needs no alignment).
+    unsafe {
+        let splat = _mm_set1_pd;
+        let poly = |c_even: f64, c_odd: f64, r: __m128d| _mm_add_pd(splat(c_even), _mm_mul_pd(r, splat(c_odd)));
+        let x = _mm_set_pd(x[1], x[0]);
+        let kd = _mm_add_pd(_mm_mul_pd(splat(EXP_INV_LN2_N), x), splat(EXP_SHIFT));
+        let ki = _mm_castpd_si128(kd);
+        let kd = _mm_sub_pd(kd, splat(EXP_SHIFT));
+        let r =
+            _mm_add_pd(_mm_add_pd(x, _mm_mul_pd(kd, splat(EXP_NEG_LN2_HI_N))), _mm_mul_pd(kd, splat(EXP_NEG_LN2_LO_N)));
+        let index = |k: i64| 2 * (k as u64 % 128) as usize;
+        let (i0, i1) = (index(_mm_cvtsi128_si64(ki)), index(_mm_cvtsi128_si64(_mm_unpackhi_epi64(ki, ki))));
+        let tail = _mm_set_pd(f64::from_bits(EXP_TAB[i1]), f64::from_bits(EXP_TAB[i0]));
+        let top = _mm_slli_epi64::<45>(ki);
+        let sbits = _mm_add_epi64(_mm_set_epi64x(EXP_TAB[i1 + 1] as i64, EXP_TAB[i0 + 1] as i64), top);
+        let r2 = _mm_mul_pd(r, r);
+        let tmp = _mm_add_pd(
+            _mm_add_pd(_mm_add_pd(tail, r), _mm_mul_pd(r2, poly(EXP_C2, EXP_C3, r))),
+            _mm_mul_pd(_mm_mul_pd(r2, r2), poly(EXP_C4, EXP_C5, r)),
+        );
+        let scale = _mm_castsi128_pd(sbits);
+        let mut y = [0.0; 2];
+        _mm_storeu_pd(y.as_mut_ptr(), _mm_add_pd(scale, _mm_mul_pd(scale, tmp)));
+        y
+    }
 }
 
 /// The common part of [`exp`]: `x = (k + r/ln2*128) ln2/128` and
@@ -1426,7 +1485,7 @@ mod tests {
     use rand::SeedableRng;
     use rand_xoshiro::Xoshiro256PlusPlus;
 
-    use super::{COS_NEAR, COS_TINY, SINCOS, cos, cos_near, cos_reducing, exp, exp_fast};
+    use super::{COS_NEAR, COS_TINY, SINCOS, cos, cos_near, cos_reducing, exp, exp_fast, exp_fast_pair};
 
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(20_000))]
@@ -1448,6 +1507,44 @@ mod tests {
                 prop_assert_eq!(exp_fast(x).to_bits(), exp(x).to_bits(), "x = {:e}", x);
             }
         }
+    }
+
+    proptest! {
+        /// Each lane of the pair is `exp_fast` of its argument, whatever the
+        /// other lane holds (a different table row, a NaN).
+        #[test]
+        fn exp_fast_pair_is_exp_fast_in_each_lane(
+            a in -511.999f64..511.999,
+            b in prop_oneof![4 => -511.999f64..511.999, 1 => Just(f64::NAN), 1 => Just(0.0), 1 => -1e-17f64..1e-17],
+            swap in any::<bool>(),
+        ) {
+            let x = if swap { [b, a] } else { [a, b] };
+            let y = exp_fast_pair(x);
+            for lane in 0..2 {
+                prop_assert_eq!(y[lane].to_bits(), exp_fast(x[lane]).to_bits(), "x = {:?}", x);
+            }
+        }
+    }
+
+    /// The pair at the edges of the fast path, each against every other.
+    #[test]
+    fn exp_fast_pair_at_the_edges() {
+        let below_512 = f64::from_bits(512f64.to_bits() - 1);
+        let tiny = f64::from_bits(0x3c90_0000_0000_0000); // 2^-54
+        let edges = [0.0, -0.0, f64::from_bits(1), tiny, -tiny, below_512, -below_512, 1.0, -1.0, -37.5];
+        for a in edges {
+            for b in edges {
+                let y = exp_fast_pair([a, b]);
+                assert_eq!(
+                    [y[0].to_bits(), y[1].to_bits()],
+                    [exp(a).to_bits(), exp(b).to_bits()],
+                    "x = [{a:e}, {b:e}]"
+                );
+            }
+        }
+        let y = exp_fast_pair([f64::NAN, 1.0]);
+        assert!(y[0].is_nan());
+        assert_eq!(y[1], std::f64::consts::E);
     }
 
     /// The edges of `exp`'s fast-path test, and the tiny arguments it sends

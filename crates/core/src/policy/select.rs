@@ -4,7 +4,7 @@
 use rand::distr::uniform::{SampleUniform, UniformSampler};
 use rand::{Rng, RngExt};
 
-use crate::math::{EXP_ZERO, exp};
+use crate::math::{EXP_FAST_LIMIT, EXP_ZERO, exp, exp_fast_pair};
 
 /// A greedy action, ties broken uniformly at random among `A*(s)` (Eq. 4).
 /// Draws a random number only when there is a tie.
@@ -100,10 +100,32 @@ pub(super) fn scratch<'a>(local: &'a mut [f64; SCRATCH], buffer: &'a mut [f64], 
 #[inline(always)]
 pub(super) fn boltzmann_weights(values: &[f64], temperature: f64, weights: &mut [f64]) -> f64 {
     let best = crate::agent::max_value(values);
+    // exp(0) = 1 exactly: the greedy actions need no call to exp (and their
+    // weight is 1 also where q − best is ∞ − ∞).
+    let weight_of = |q: f64| if q == best { 1.0 } else { weight((q - best) / temperature) };
     let mut sum = 0.0;
-    for (w, &q) in weights.iter_mut().zip(values) {
-        // exp(0) = 1 exactly: the greedy actions need no call to exp.
-        *w = if q == best { 1.0 } else { weight((q - best) / temperature) };
+    // Two actions at a time: where both arguments are in exp's fast path
+    // (x ≤ 0, and above −512; NaN is not), one `exp_fast_pair` gives both
+    // weights, a greedy one included (Figure 2's Softmax cells: 472 → 457
+    // instructions a step). Otherwise, as at a small τ where most weights
+    // underflow, each weight on its own.
+    let mut weight_pairs = weights.chunks_exact_mut(2);
+    let mut value_pairs = values.chunks_exact(2);
+    for (w, q) in (&mut weight_pairs).zip(&mut value_pairs) {
+        let x = [(q[0] - best) / temperature, (q[1] - best) / temperature];
+        if (x[0] > -EXP_FAST_LIMIT) & (x[1] > -EXP_FAST_LIMIT) {
+            let exp_x = exp_fast_pair(x);
+            w[0] = if q[0] == best { 1.0 } else { exp_x[0] };
+            w[1] = if q[1] == best { 1.0 } else { exp_x[1] };
+        } else {
+            w[0] = weight_of(q[0]);
+            w[1] = weight_of(q[1]);
+        }
+        sum += w[0];
+        sum += w[1];
+    }
+    for (w, &q) in weight_pairs.into_remainder().iter_mut().zip(value_pairs.remainder()) {
+        *w = weight_of(q);
         sum += *w;
     }
     sum
@@ -232,7 +254,10 @@ pub(super) fn mix_with_greedy(values: &[f64], epsilon: f64, out: &mut [f64]) {
 mod tests {
     use proptest::prelude::*;
 
-    use super::{FAST_EXP_TEMPERATURE, best_bits, best_bits_each, scaled_boltzmann_weights, scaled_weight};
+    use super::{
+        FAST_EXP_TEMPERATURE, best_bits, best_bits_each, boltzmann_weights, scaled_boltzmann_weights, scaled_weight,
+    };
+    use crate::math::exp;
 
     /// A value of a row: mostly a few values that tie, and ±0, NaN and ±∞.
     fn value() -> impl Strategy<Value = f64> {
@@ -315,6 +340,35 @@ mod tests {
             for row in &rows {
                 check_against_formula(row, temperature).unwrap();
             }
+        }
+    }
+
+    proptest! {
+        /// Eq. 5's weights two at a time have the bits of the formula, one
+        /// weight at a time with `exp`'s range test: exp((Q − max Q)/τ), 1 for
+        /// a greatest value, 0 below `EXP_ZERO`. Rows of every width up to 9
+        /// (odd ones leave one value after the pairs), with values far apart
+        /// (arguments below −512, where one of a pair leaves the fast path),
+        /// ties, ±∞ and NaN, at small and large temperatures.
+        #[test]
+        fn boltzmann_weights_are_the_formulas(
+            values in prop::collection::vec(prop_oneof![3 => value(), 1 => -2000.0f64..0.0], 1..=9),
+            temperature in prop_oneof![Just(1.0), 1e-3f64..1e3, Just(1e-300), Just(f64::INFINITY)],
+        ) {
+            let best = values.iter().copied().fold(f64::NEG_INFINITY, |b, q| if q > b { q } else { b });
+            let want: Vec<f64> = values
+                .iter()
+                .map(|&q| match (q - best) / temperature {
+                    _ if q == best => 1.0,
+                    x if x <= crate::math::EXP_ZERO => 0.0,
+                    x => exp(x),
+                })
+                .collect();
+            let mut weights = vec![0.0; values.len()];
+            let sum = boltzmann_weights(&values, temperature, &mut weights);
+            let bits = |v: &[f64]| v.iter().map(|w| w.to_bits()).collect::<Vec<_>>();
+            prop_assert_eq!(bits(&weights), bits(&want), "{:?} at temperature {:e}", values, temperature);
+            prop_assert_eq!(sum.to_bits(), want.iter().fold(0.0, |s, w| s + w).to_bits());
         }
     }
 
