@@ -13,7 +13,7 @@ use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::ParameterError;
-use crate::agent::{QLambda, QLambdaParams, Transition, max_value};
+use crate::agent::{QLambda, QLambdaParams, Transition, ValueChanges, max_value};
 use crate::control::{ExplorationControl, Fixed, StepFeedback};
 use crate::env::{Environment, Step};
 use crate::policy::{ParameterScale, Policy};
@@ -505,8 +505,13 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
                 lambda,
                 alpha,
                 uniform_alpha,
-                #[inline(always)]
-                |s_e, change| policy.observe_value_change(s_e, change, exploration),
+                P::OBSERVES_VALUE_CHANGES.then_some(
+                    #[inline(always)]
+                    |changes| match changes {
+                        ValueChanges::One((s_e, change)) => policy.observe_value_change(s_e, change, exploration),
+                        ValueChanges::Two(two) => policy.observe_value_change_pair(two, exploration),
+                    },
+                ),
             )
         };
         // A1:32-36 — local REC, with ρ from the updated values (and

@@ -232,6 +232,75 @@ fn vdbe_eq7_through_the_learner_uses_the_step_parameter_as_phi() {
     assert!((learner.policy.epsilon(1) - 0.8160602794142788).abs() < 1e-12, "ε(1) = {}", learner.policy.epsilon(1));
 }
 
+/// A policy of a user's own that listens to the value changes: by the
+/// trait's default (`OBSERVES_VALUE_CHANGES`) the learner tells it of them.
+/// One action, so every step is greedy.
+#[derive(Default)]
+struct Listening {
+    changes: Vec<(usize, f64)>,
+}
+
+impl Policy for Listening {
+    type Scale = rec_lambda::policy::LinearScale;
+    fn num_actions(&self) -> usize {
+        1
+    }
+    fn select<R: rand::Rng + ?Sized>(
+        &mut self,
+        _values: &[f64],
+        _state: usize,
+        _parameter: f64,
+        _rng: &mut R,
+    ) -> usize {
+        0
+    }
+    fn probabilities(&self, _values: &[f64], _state: usize, _parameter: f64, out: &mut [f64]) {
+        out.fill(1.0);
+    }
+    fn observe_value_change(&mut self, state: usize, value_change: f64, _parameter: f64) {
+        self.changes.push((state, value_change));
+    }
+}
+
+/// Through the learner, a listening policy sees the changes one by one and
+/// in their order, as `QLambda::learn` reports them: over the chain
+/// 0 → 1 → 2 → 3 → 0 with reward 1, α = 0.5, γ = 1, λ = 0.5 (γλ = 0.5),
+/// the steps hand over 1, 2, 3 and 4 changes (pairs, and one alone).
+///   Step 1: Δ = 1, e(0) = 1: change 0.5.
+///   Step 2: Δ = 1 + 0 − 0 = 1, e(0) = 0.5, e(1) = 1: changes 0.25, 0.5.
+///   Step 3: Δ = 1, e = 0.25, 0.5, 1: changes 0.125, 0.25, 0.5.
+///   Step 4 from 3 to 0: Δ = 1 + Q(0) − Q(3) = 1 + (0.5 + 0.25 + 0.125) − 0
+///     = 1.875; e = 0.125, 0.25, 0.5, 1: changes 0.5·1.875·e = 0.1171875,
+///     0.234375, 0.46875, 0.9375.
+#[test]
+fn a_listening_policy_hears_every_change_in_order() {
+    let params = QLambdaParams::new(0.5, 1.0, 0.5).unwrap();
+    let mut learner = Learner::new(QLambda::new(4, 1, params).unwrap(), Listening::default(), Fixed::new(0.5)).unwrap();
+    let mut agent = QLambda::new(4, 1, params).unwrap();
+    let mut reported = Vec::new();
+    let mut rng = run_rng(1, 2, 3);
+    for state in 0..4 {
+        let action = learner.act(state, &mut rng);
+        let t = Transition { state, action, reward: 1.0, next_state: (state + 1) % 4, terminal: false };
+        learner.learn(&t);
+        agent.learn(&t, 0.5, 0.5, |s, c| reported.push((s, c)));
+    }
+    let want = [
+        (0, 0.5),
+        (0, 0.25),
+        (1, 0.5),
+        (0, 0.125),
+        (1, 0.25),
+        (2, 0.5),
+        (0, 0.1171875),
+        (1, 0.234375),
+        (2, 0.46875),
+        (3, 0.9375),
+    ];
+    assert_eq!(reported, want);
+    assert_eq!(learner.policy.changes, want);
+}
+
 // ---------------------------------------------------------------------------
 // Property tests
 // ---------------------------------------------------------------------------

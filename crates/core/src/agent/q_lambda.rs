@@ -16,7 +16,7 @@ use std::num::NonZeroUsize;
 
 use serde::{Deserialize, Serialize};
 
-use super::TraceList;
+use super::{TraceEntry, TraceList};
 use crate::error::{ParameterError, Range, check_table};
 
 /// The learning parameters of Q(λ).
@@ -249,23 +249,28 @@ impl QLambda {
     ///   docs/MODEL.md §7).
     ///
     /// `on_update(s_e, α_e·Δ·e(s_e,a_e))` is called for every value it
-    /// changes, with the change; VDBE-Softmax adapts its ε(s_e) from it
-    /// (Eq. 7).
+    /// changes, with the change, once all are made, in the order they were
+    /// made; VDBE-Softmax adapts its ε(s_e) from them (Eq. 7).
     ///
     /// # Panics
     ///
     /// If a state or the action of `t` is outside the table.
     #[inline]
-    pub fn learn(&mut self, t: &Transition, lambda: f64, alpha: f64, on_update: impl FnMut(usize, f64)) -> f64 {
+    pub fn learn(&mut self, t: &Transition, lambda: f64, alpha: f64, mut on_update: impl FnMut(usize, f64)) -> f64 {
         let states = self.num_states;
         assert!(t.state < states && t.next_state < states, "the transition's states are not the table's");
+        let each = |changes: ValueChanges| changes.for_each(&mut on_update);
         // SAFETY: both states checked just now; the width is the table's.
-        unsafe { self.learn_unchecked(t, self.num_actions, lambda, alpha, false, on_update) }
+        unsafe { self.learn_unchecked(t, self.num_actions, lambda, alpha, false, Some(each)) }
     }
 
     /// [`learn`](Self::learn) with rows of width `actions`, without
     /// checking the states (see [`row_unchecked`](Self::row_unchecked)).
     /// The action is checked: it comes from a policy.
+    ///
+    /// The changes go to `on_update`, unless it is `None` (the learner's
+    /// policy ignores them), in pairs (VDBE's Eq. 7 computes two
+    /// exponentials at once) and the last one alone if their number is odd.
     ///
     /// `uniform_alpha` says that every listed pair was listed with this
     /// `alpha` (the learner's loops with a fixed α slot: they begin with an
@@ -286,14 +291,13 @@ impl QLambda {
         lambda: f64,
         alpha: f64,
         uniform_alpha: bool,
-        mut on_update: impl FnMut(usize, f64),
+        mut on_update: Option<impl FnMut(ValueChanges)>,
     ) -> f64 {
         debug_assert!((0.0..=1.0).contains(&lambda) && alpha > 0.0 && alpha <= 1.0, "λ = {lambda}, α = {alpha}");
         debug_assert!(t.state.max(t.next_state) < self.num_states, "the transition's states");
         debug_assert_eq!(actions, self.num_actions, "the row width is the table's");
         let QLambdaParams { gamma, trace_threshold, zero_other_traces, .. } = self.params;
-        // Non-zero, so `p / actions` cannot panic and is compiled away when
-        // `on_update` ignores the state.
+        // Non-zero, so `p / actions` cannot panic.
         let n = actions.get();
         // An action past the row would silently update the next state's.
         // (A constant message: a formatted one grows the step loop.)
@@ -321,8 +325,9 @@ impl QLambda {
             let row = zero_other_traces.then(|| t.state * n..(t.state + 1) * n);
             let q = &mut self.q;
             let alpha_td_error = alpha * td_error;
-            // The credit is inlined into each copy of the pass: out of line
-            // VDBE's Eq. 7 (an exp) costs a call per traced pair.
+            let change = move |alpha_p: f64, trace: f64| {
+                if uniform_alpha { alpha_td_error * trace } else { alpha_p * td_error * trace }
+            };
             self.traces.decay_replace_credit(
                 gamma * lambda,
                 trace_threshold,
@@ -332,21 +337,54 @@ impl QLambda {
                 #[inline(always)]
                 |p, alpha_p, trace| {
                     // A1:21 — Q(s_e,a_e) += α_e·Δ·e(s_e,a_e)
-                    let change = if uniform_alpha { alpha_td_error * trace } else { alpha_p * td_error * trace };
                     // SAFETY: a listed pair (see above).
-                    unsafe { *q.get_unchecked_mut(p) += change };
-                    on_update(p / actions, change);
+                    unsafe { *q.get_unchecked_mut(p) += change(alpha_p, trace) };
                 },
             );
+            // The list now holds the credited pairs, in the order credited.
+            if let Some(on_update) = &mut on_update {
+                let by_state = |e: &TraceEntry| (e.pair / actions, change(e.alpha, e.trace));
+                let mut twos = self.traces.entries().chunks_exact(2);
+                for two in &mut twos {
+                    on_update(ValueChanges::Two([by_state(&two[0]), by_state(&two[1])]));
+                }
+                if let [last] = twos.remainder() {
+                    on_update(ValueChanges::One(by_state(last)));
+                }
+            }
         } else {
             // A1:29-30 — exploratory action: one-step backup, traces cut.
             let change = alpha * td_error;
             // SAFETY: see above.
             unsafe { *self.q.get_unchecked_mut(pair) += change };
-            on_update(t.state, change);
+            if let Some(on_update) = &mut on_update {
+                on_update(ValueChanges::One((t.state, change)));
+            }
             self.traces.clear();
         }
         td_error
+    }
+}
+
+/// Changes `α_e·Δ·e(s_e,a_e)` of action values, each with the state `s_e`
+/// of its value, as a learning step hands them over: one, or two in their
+/// order.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum ValueChanges {
+    /// One change.
+    One((usize, f64)),
+    /// Two changes, the first one first.
+    Two([(usize, f64); 2]),
+}
+
+impl ValueChanges {
+    /// `f(s_e, change)` for each change, in order.
+    #[inline(always)]
+    pub(crate) fn for_each(self, mut f: impl FnMut(usize, f64)) {
+        match self {
+            Self::One((state, change)) => f(state, change),
+            Self::Two(two) => two.into_iter().for_each(|(state, change)| f(state, change)),
+        }
     }
 }
 

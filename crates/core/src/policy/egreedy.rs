@@ -29,6 +29,8 @@ impl EpsilonGreedy {
 impl Policy for EpsilonGreedy {
     type Scale = LinearScale;
 
+    const OBSERVES_VALUE_CHANGES: bool = false;
+
     fn num_actions(&self) -> usize {
         self.num_actions
     }

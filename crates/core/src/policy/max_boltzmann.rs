@@ -95,6 +95,8 @@ impl ScaledBoltzmann {
 impl Policy for MaxBoltzmann {
     type Scale = LinearScale;
 
+    const OBSERVES_VALUE_CHANGES: bool = false;
+
     fn num_actions(&self) -> usize {
         self.explore.num_actions()
     }

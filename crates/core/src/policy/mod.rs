@@ -167,9 +167,28 @@ pub trait Policy {
     /// Writes `π(state, a)` for every action into `out` (same length as `values`).
     fn probabilities(&self, values: &[f64], state: usize, parameter: f64, out: &mut [f64]);
 
-    /// Called by the learner after each change `α·Δ·e` of a value of `state`.
-    /// Only VDBE-Softmax listens.
+    /// Called by the learner for each change `α·Δ·e` of a value of `state`,
+    /// once the step has made them all, in their order (two at a time
+    /// through [`observe_value_change_pair`](Self::observe_value_change_pair)).
+    /// Of our policies only VDBE-Softmax listens.
     fn observe_value_change(&mut self, _state: usize, _value_change: f64, _parameter: f64) {}
+
+    /// Whether the learner reports its value changes to
+    /// [`observe_value_change`](Self::observe_value_change). A policy that
+    /// ignores them says `false`, and the learner's step then skips the
+    /// work of reporting them.
+    const OBSERVES_VALUE_CHANGES: bool = true;
+
+    /// Two changes of [`observe_value_change`](Self::observe_value_change),
+    /// in this order, with the same effect as the two calls (which is what
+    /// it does unless overridden). The learner hands its changes over in
+    /// pairs, so that VDBE-Softmax computes two Eq. 7 exponentials at once.
+    #[inline(always)]
+    fn observe_value_change_pair(&mut self, changes: [(usize, f64); 2], parameter: f64) {
+        for (state, value_change) in changes {
+            self.observe_value_change(state, value_change, parameter);
+        }
+    }
 
     /// The policy's own exploration rate in `state`, for policies that keep
     /// one per state (VDBE-Softmax's ε(s)).

@@ -32,6 +32,8 @@ impl Softmax {
 impl Policy for Softmax {
     type Scale = LogScale;
 
+    const OBSERVES_VALUE_CHANGES: bool = false;
+
     fn num_actions(&self) -> usize {
         self.weights.len()
     }

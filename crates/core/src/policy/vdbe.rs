@@ -5,6 +5,7 @@ use rand::Rng;
 use super::max_boltzmann::ScaledBoltzmann;
 use super::{LogScale, Policy};
 use crate::error::{ParameterError, check_count};
+use crate::math::{exp_fast, exp_fast_pair};
 
 /// Max-Boltzmann with a per-state exploration rate ε(s) that follows the size
 /// of recent value changes: large changes (uncertain knowledge) push ε(s)
@@ -60,6 +61,27 @@ impl VdbeSoftmax {
     }
 }
 
+/// Eq. 7, ε(s_e) ← ε(s_e) + δ·[1 − exp(−|α·Δ·e|/φ) − ε(s_e)], in two parts.
+impl VdbeSoftmax {
+    /// The argument of Eq. 7's exponential, −|α·Δ·e|/φ, but not below
+    /// −`SURE_CHANGE`: from there on 1 − e^x is exactly 1 anyway, also for
+    /// x = −∞ (a tiny φ), and the argument stays in exp's fast path. NaN
+    /// stays NaN. φ > 0 is validated, so 0/0 cannot arise from a finite
+    /// change.
+    #[inline(always)]
+    fn novelty_exponent(value_change: f64, sensitivity: f64) -> f64 {
+        let x = -(value_change.abs() / sensitivity);
+        if x < -Self::SURE_CHANGE { -Self::SURE_CHANGE } else { x }
+    }
+
+    /// ε(s) moves by δ towards the novelty 1 − e^x, given e^x.
+    #[inline(always)]
+    fn adapt(&mut self, state: usize, exp_x: f64) {
+        let epsilon = &mut self.epsilon[state];
+        *epsilon += self.delta * (1.0 - exp_x - *epsilon);
+    }
+}
+
 impl Policy for VdbeSoftmax {
     type Scale = LogScale;
 
@@ -91,23 +113,28 @@ impl Policy for VdbeSoftmax {
 
     #[inline(always)]
     fn observe_value_change(&mut self, state: usize, value_change: f64, sensitivity: f64) {
-        // Eq. 7: ε(s_e) ← ε(s_e) + δ·[1 − exp(−|α·Δ·e|/φ) − ε(s_e)]. φ > 0 is
-        // validated, so 0/0 cannot arise from a finite change.
-        let x = value_change.abs() / sensitivity;
-        // 1 − e^−x rounds to 1 once e^−x ≤ 2^-54, that is x ≥ 54·ln 2 ≈ 37.43
-        // (e^−37.5 ≈ 0.94·2^-54): there, and at x = ∞ (a tiny φ), the exp is
-        // skipped with the same bits. Below, −x is in exp's fast path; NaN
-        // stays NaN.
-        let novelty = if x >= Self::SURE_CHANGE { 1.0 } else { 1.0 - crate::math::exp_fast(-x) };
-        let epsilon = &mut self.epsilon[state];
-        *epsilon += self.delta * (novelty - *epsilon);
+        self.adapt(state, exp_fast(Self::novelty_exponent(value_change, sensitivity)));
+    }
+
+    // Both exponentials at once, with the same bits as one at a time (the
+    // two-goal car, whose trace lists are long: 1216 → 1089 instructions a
+    // step).
+    #[inline(always)]
+    fn observe_value_change_pair(&mut self, [(s0, change0), (s1, change1)]: [(usize, f64); 2], sensitivity: f64) {
+        let x = [change0, change1].map(|change| Self::novelty_exponent(change, sensitivity));
+        let exp_x = exp_fast_pair(x);
+        self.adapt(s0, exp_x[0]);
+        self.adapt(s1, exp_x[1]);
     }
 }
 
 #[cfg(test)]
 mod tests {
+    use proptest::prelude::*;
+
     use super::VdbeSoftmax;
     use crate::math::exp;
+    use crate::policy::Policy;
 
     /// Eq. 7's `1 − e^−x` is exactly 1 from `SURE_CHANGE` on: e^−37.5 ≈
     /// 5.2·10^-17 ≤ 2^-54 ≈ 5.55·10^-17, half an ulp below 1, so `1 − e^−x`
@@ -120,5 +147,49 @@ mod tests {
         assert!(exp(-x) <= 2f64.powi(-54));
         assert_eq!(1.0 - exp(-x), 1.0);
         assert_ne!(1.0 - exp(-37.4), 1.0);
+    }
+
+    /// The exponent is −|change|/φ down to −37.5 and −37.5 below (so the
+    /// novelty is exactly 1 there, as unclamped); NaN stays NaN.
+    #[test]
+    fn the_novelty_exponent_is_clamped_where_it_cannot_matter() {
+        let exponent = VdbeSoftmax::novelty_exponent;
+        // −|−3|/2 = −1.5; 75/2 = 37.5 is the clamp itself; 80/2 = 40 is past it.
+        assert_eq!(exponent(-3.0, 2.0), -1.5);
+        assert_eq!(exponent(75.0, 2.0), -37.5);
+        assert_eq!(exponent(80.0, 2.0), -37.5);
+        assert_eq!(exponent(1.0, 1e-300), -37.5); // 1e300: the tiny φ
+        assert_eq!(exponent(f64::INFINITY, 1.0), -37.5);
+        assert!(exponent(f64::NAN, 1.0).is_nan());
+        for past in [40.0, 1e10, f64::INFINITY] {
+            assert_eq!(1.0 - exp(-past), 1.0, "unclamped at {past}");
+        }
+    }
+
+    proptest! {
+        /// A pair of changes moves ε(s) exactly as the two changes one after
+        /// the other, also when both are of one state.
+        #[test]
+        fn a_pair_of_changes_is_the_two_changes_in_order(
+            states in (0..3usize, 0..3usize),
+            changes in (change(), change()),
+            sensitivity in prop_oneof![0.01f64..100.0, Just(1e-300)],
+            warm_up in prop::collection::vec((0..3usize, change()), 0..4),
+        ) {
+            let mut one_by_one = VdbeSoftmax::new(3, 4, 1.0).unwrap();
+            for (state, change) in warm_up {
+                one_by_one.observe_value_change(state, change, 1.0);
+            }
+            let mut paired = one_by_one.clone();
+            one_by_one.observe_value_change(states.0, changes.0, sensitivity);
+            one_by_one.observe_value_change(states.1, changes.1, sensitivity);
+            paired.observe_value_change_pair([(states.0, changes.0), (states.1, changes.1)], sensitivity);
+            let bits = |p: &VdbeSoftmax| p.epsilons().iter().map(|e| e.to_bits()).collect::<Vec<_>>();
+            prop_assert_eq!(bits(&paired), bits(&one_by_one));
+        }
+    }
+
+    fn change() -> impl Strategy<Value = f64> {
+        prop_oneof![4 => -10.0f64..10.0, 1 => -100.0f64..100.0, 1 => Just(0.0), 1 => Just(f64::INFINITY)]
     }
 }
