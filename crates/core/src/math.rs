@@ -223,11 +223,11 @@ fn exp_fast_pair_sse2(x: [f64; 2]) -> [f64; 2] {
         let kd = _mm_sub_pd(kd, splat(EXP_SHIFT));
         let r =
             _mm_add_pd(_mm_add_pd(x, _mm_mul_pd(kd, splat(EXP_NEG_LN2_HI_N))), _mm_mul_pd(kd, splat(EXP_NEG_LN2_LO_N)));
-        let index = |k: i64| 2 * (k as u64 % 128) as usize;
-        let (i0, i1) = (index(_mm_cvtsi128_si64(ki)), index(_mm_cvtsi128_si64(_mm_unpackhi_epi64(ki, ki))));
-        let tail = _mm_set_pd(f64::from_bits(EXP_TAB[i1]), f64::from_bits(EXP_TAB[i0]));
-        let top = _mm_slli_epi64::<45>(ki);
-        let sbits = _mm_add_epi64(_mm_set_epi64x(EXP_TAB[i1 + 1] as i64, EXP_TAB[i0 + 1] as i64), top);
+        let (tail0, base0) = exp_table_row(_mm_cvtsi128_si64(ki) as u64);
+        let (tail1, base1) = exp_table_row(_mm_cvtsi128_si64(_mm_unpackhi_epi64(ki, ki)) as u64);
+        let tail = _mm_set_pd(f64::from_bits(tail1), f64::from_bits(tail0));
+        let top = _mm_slli_epi64::<EXP_SCALE_SHIFT>(ki);
+        let sbits = _mm_add_epi64(_mm_set_epi64x(base1 as i64, base0 as i64), top);
         let r2 = _mm_mul_pd(r, r);
         let tmp = _mm_add_pd(
             _mm_add_pd(_mm_add_pd(tail, r), _mm_mul_pd(r2, poly(EXP_C2, EXP_C3, r))),
@@ -252,15 +252,25 @@ fn exp_reduced(x: f64) -> (f64, u64, u64) {
     let kd = kd - EXP_SHIFT;
     // r in [-ln2/256, ln2/256]; kd * EXP_NEG_LN2_HI_N is exact.
     let r = x + kd * EXP_NEG_LN2_HI_N + kd * EXP_NEG_LN2_LO_N;
-    let idx = 2 * (ki % 128) as usize;
-    let top = ki << 45;
-    let tail = f64::from_bits(EXP_TAB[idx]);
-    let sbits = EXP_TAB[idx + 1].wrapping_add(top);
+    let (tail, base) = exp_table_row(ki);
+    let tail = f64::from_bits(tail);
+    let sbits = base.wrapping_add(ki << EXP_SCALE_SHIFT);
     let r2 = r * r;
     // exp(x) = scale (1 + tail) exp(r) ~ scale + scale * (tail + exp(r) - 1).
     let tmp = tail + r + r2 * (EXP_C2 + r * EXP_C3) + r2 * r2 * (EXP_C4 + r * EXP_C5);
     (tmp, sbits, ki)
 }
+
+/// Row k mod 128 of `EXP_TAB`, for the bits `ki` of k (in their low bits):
+/// the bits of T_k, and those of H_k minus k << [`EXP_SCALE_SHIFT`].
+#[inline(always)]
+fn exp_table_row(ki: u64) -> (u64, u64) {
+    let idx = 2 * (ki % 128) as usize;
+    (EXP_TAB[idx], EXP_TAB[idx + 1])
+}
+
+/// k << this adds k/128 to the exponent field of 2^(k/128)'s bits (52 − 7).
+const EXP_SCALE_SHIFT: i32 = 45;
 
 /// [`exp`] for |x| < 2^-54, −746 < x <= −512, x >= 512, +inf and NaN
 /// ([`exp`] itself answers x <= −746, −inf included).
