@@ -343,19 +343,7 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
             let found = self.policy.num_actions();
             return Err(LearnerError::Actions { part: Part::Policy, found, reference, expected: actions });
         }
-        let tables = [
-            (Part::Policy, self.policy.num_states()),
-            (Part::ExplorationControl, self.control.num_states()),
-            (Part::LambdaControl, self.lambda_control.num_states()),
-            (Part::AlphaControl, self.alpha_control.num_states()),
-        ];
-        for (part, found) in tables {
-            if let Some(found) = found
-                && found != states
-            {
-                return Err(LearnerError::States { part, found, reference, expected: states });
-            }
-        }
+        self.check_tables(states, reference)?;
         let policy = self.policy.scale();
         if let Some(control) = self.control.scale()
             && control != policy
@@ -372,6 +360,36 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         check_values(Part::AlphaControl, alpha, "one value, as the control is CONSTANT", |low, high| {
             !A::CONSTANT || low == high
         })
+    }
+
+    /// Checks every part with a table per state (the policy and the
+    /// controls) against `states` of `reference`. The step loop reads the
+    /// controls' tables unchecked
+    /// ([`ExplorationControl::parameter_unchecked`]) once this has passed.
+    fn check_tables(&self, states: usize, reference: Part) -> Result<(), LearnerError> {
+        let tables = [
+            (Part::Policy, self.policy.num_states()),
+            (Part::ExplorationControl, self.control.num_states()),
+            (Part::LambdaControl, self.lambda_control.num_states()),
+            (Part::AlphaControl, self.alpha_control.num_states()),
+        ];
+        for (part, found) in tables {
+            if let Some(found) = found
+                && found != states
+            {
+                return Err(LearnerError::States { part, found, reference, expected: states });
+            }
+        }
+        Ok(())
+    }
+
+    /// [`check_tables`](Self::check_tables) against the agent, for `act`
+    /// and `learn`: the parts are public fields, and one built for other
+    /// states may have been put there since the learner was built.
+    fn check_tables_against_agent(&self) {
+        if let Err(error) = self.check_tables(self.agent.num_states(), Part::Agent) {
+            panic!("{error}");
+        }
     }
 
     /// The parameters of the step [`act`](Self::act) began, until
@@ -407,12 +425,15 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     ///
     /// # Panics
     ///
-    /// If `state` is not one of the agent's.
+    /// If `state` is not one of the agent's, or if a part with a table per
+    /// state has been replaced by one for other states than the agent's.
     pub fn act<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> usize {
         let states = self.agent.num_states();
         assert!(state < states, "state {state} of a learner for {states} states");
-        let parameters = self.parameters(state, rng);
-        // SAFETY: the state is checked just now; the width is the agent's.
+        self.check_tables_against_agent();
+        // SAFETY: the state and the tables are checked just now; the width
+        // is the agent's.
+        let parameters = unsafe { self.parameters(state, rng) };
         let action = unsafe { self.select(state, self.agent.num_actions(), &parameters, rng) };
         self.in_progress = Some((state, parameters));
         action
@@ -437,22 +458,32 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         let states = self.agent.num_states();
         assert!(transition.next_state < states, "successor {} of a learner for {states} states", transition.next_state);
         // Checked again, not only by act: `agent` is a public field, and a
-        // smaller table may have been put there since.
+        // smaller table may have been put there since; so are the parts.
         assert!(state < states, "state {state} of a learner for {states} states");
-        // SAFETY: both states checked just now; the width is the agent's.
-        // Not `A::CONSTANT`: between steps the caller may have listed pairs
+        self.check_tables_against_agent();
+        // SAFETY: both states and the tables checked just now; the width is
+        // the agent's. Not `A::CONSTANT`: between steps the caller may have listed pairs
         // with another α through the public `agent`.
         unsafe { self.update(transition, self.agent.num_actions(), &parameters, false) };
     }
 
     /// A1:5-6 — this step's parameters: the exploration parameter (Eq. 8
     /// under REC-local), then λ, then α.
+    ///
+    /// # Safety
+    ///
+    /// `state` is one of the agent's, and the parts' tables are the agent's
+    /// size ([`check_tables`](Self::check_tables) has passed).
     #[inline(always)]
-    fn parameters<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> StepParameters {
-        let exploration = self.control.parameter(state, rng);
-        let lambda = self.lambda_control.parameter(state, rng);
-        let alpha = self.alpha_control.parameter(state, rng);
-        StepParameters { exploration, lambda, alpha }
+    unsafe fn parameters<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> StepParameters {
+        // SAFETY: `state` is below every control's `num_states()`, by the
+        // caller's promise.
+        unsafe {
+            let exploration = self.control.parameter_unchecked(state, rng);
+            let lambda = self.lambda_control.parameter_unchecked(state, rng);
+            let alpha = self.alpha_control.parameter_unchecked(state, rng);
+            StepParameters { exploration, lambda, alpha }
+        }
     }
 
     /// A1:7-11 — the policy's action in `state`, from a row of `actions`
@@ -489,7 +520,8 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     /// # Safety
     ///
     /// Both states of `t` are the agent's and `actions` is its number of
-    /// actions ([`QLambda::learn_unchecked`]).
+    /// actions ([`QLambda::learn_unchecked`]); the parts' tables are the
+    /// agent's size ([`check_tables`](Self::check_tables) has passed).
     #[inline(always)]
     unsafe fn update(&mut self, t: &Transition, actions: usize, parameters: &StepParameters, uniform_alpha: bool) {
         // A1:14-31 — Q(λ) update with the step's λ and α; VDBE adapts ε(s_e)
@@ -524,9 +556,12 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
             let next_row = unsafe { self.agent.row_unchecked(t.next_state, actions) };
             let next_value = (!t.terminal).then(|| max_value(next_row));
             let feedback = StepFeedback { reward: t.reward, next_value, gamma: self.agent.params().gamma };
-            self.control.observe_step(t.state, &feedback);
-            self.lambda_control.observe_step(t.state, &feedback);
-            self.alpha_control.observe_step(t.state, &feedback);
+            // SAFETY: the caller's promise.
+            unsafe {
+                self.control.observe_step_unchecked(t.state, &feedback);
+                self.lambda_control.observe_step_unchecked(t.state, &feedback);
+                self.alpha_control.observe_step_unchecked(t.state, &feedback);
+            }
         }
     }
 
@@ -543,8 +578,10 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     ///
     /// # Safety
     ///
-    /// `state` is one of the agent's states and `actions` its number of
-    /// actions. The successor returned is then one of its states too.
+    /// `state` is one of the agent's states, `actions` its number of
+    /// actions, and the parts' tables are the agent's size
+    /// ([`check_tables`](Self::check_tables) has passed). The successor
+    /// returned is then one of its states too.
     #[inline(always)]
     unsafe fn step<E: Environment, R: Rng + ?Sized>(
         &mut self,
@@ -554,8 +591,8 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         rng: &mut R,
     ) -> Step {
         // A1:5-11
-        let parameters = self.parameters(state, rng);
         // SAFETY: the caller's promise.
+        let parameters = unsafe { self.parameters(state, rng) };
         let action = unsafe { self.select(state, actions, &parameters, rng) };
         // A1:12-13
         let step = env.step(action, rng);
@@ -563,8 +600,8 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         // A1:14-36
         let transition =
             Transition { state, action, reward: step.reward, next_state: step.state, terminal: step.terminal };
-        // SAFETY: `state` by the caller's promise, the successor checked
-        // just now. A fixed α slot lists every pair with its one α: the
+        // SAFETY: `state` and the tables by the caller's promise, the
+        // successor checked just now. A fixed α slot lists every pair with its one α: the
         // loops that call this begin with an empty trace list
         // (`begin_run`), and nothing else can list a pair during them.
         unsafe { self.update(&transition, actions, &parameters, A::CONSTANT) };
@@ -624,8 +661,9 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     ) -> Result<(), LearnerError> {
         let (mut state, actions) = self.begin_run(env, rng)?;
         for t in 0..steps {
-            // SAFETY: the start state and the width are checked by
-            // `begin_run`, every later state by the step that returned it.
+            // SAFETY: the start state, the width and the parts' tables are
+            // checked by `begin_run` (`check_env`), every later state by the
+            // step that returned it; nothing can replace a part meanwhile.
             let step = unsafe { self.step(env, state, actions, rng) };
             on_step(t, step.reward, self);
             state = step.state;

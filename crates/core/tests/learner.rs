@@ -33,6 +33,10 @@ fn robot_params() -> QLambdaParams {
     QLambdaParams::new(0.5, 0.95, 0.9).unwrap()
 }
 
+fn linear_rec(states: usize) -> RecLocal {
+    RecLocal::new(states, ParameterScale::Linear, RecParams::defaults(ParameterScale::Linear, 0.5))
+}
+
 fn log_rec(states: usize) -> RecLocal {
     RecLocal::new(states, ParameterScale::Log, RecParams::defaults(ParameterScale::Log, 0.5))
 }
@@ -576,6 +580,30 @@ fn learn_for_another_state_than_act_panics() {
 fn act_in_a_state_the_agent_does_not_have_panics() {
     let mut learner = Learner::new(robot_agent(25), EpsilonGreedy::new(4), Fixed::new(0.1)).unwrap();
     learner.act(25, &mut run_rng(1, 0, 0));
+}
+
+/// The step reads REC-local's Gaussians unchecked once the learner has
+/// checked the tables: a control for fewer states put into the public field
+/// must be refused by `act` (and `learn`), not read past its table. State
+/// 24 is past the 3-state control's table but one of the agent's.
+#[test]
+#[should_panic(expected = "the exploration control is built for 3 states but the agent has 25: build it for 25 states")]
+fn act_refuses_a_control_swapped_in_for_fewer_states() {
+    let mut learner = Learner::new(robot_agent(25), EpsilonGreedy::new(4), linear_rec(25)).unwrap();
+    learner.control = linear_rec(3);
+    learner.act(24, &mut run_rng(1, 0, 0));
+}
+
+#[test]
+#[should_panic(expected = "the λ control is built for 3 states but the agent has 25: build it for 25 states")]
+fn learn_refuses_a_control_swapped_in_between_act_and_learn() {
+    let mut learner = Learner::new(robot_agent(25), EpsilonGreedy::new(4), Fixed::new(0.1))
+        .unwrap()
+        .with_lambda_control(linear_rec(25))
+        .unwrap();
+    let action = learner.act(24, &mut run_rng(1, 0, 0));
+    learner.lambda_control = linear_rec(3);
+    learner.learn(&tr(24, action, 1.0, 23, false));
 }
 
 #[test]

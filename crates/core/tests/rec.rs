@@ -6,7 +6,7 @@ use chain::Chain;
 use proptest::prelude::*;
 use rec_lambda::agent::{QLambda, QLambdaParams};
 use rec_lambda::control::{
-    ExplorationControl, GaussianReinforce, RecBounds, RecGlobal, RecLocal, RecParams, StepFeedback,
+    ExplorationControl, GaussianReinforce, RecBounds, RecGlobal, RecLocal, RecParams, SlotControl, StepFeedback,
 };
 use rec_lambda::env::{Environment, Step};
 use rec_lambda::policy::{EpsilonGreedy, ParameterScale, Policy};
@@ -434,4 +434,65 @@ fn rec_local_in_the_learner_uses_rho_after_the_q_update() {
     let want = spec_update(0.5, 0.5, 0.0, theta, 1.25, 0.1, LINEAR);
     close3(state_of(learner.control.learner(0)), want, "REC-local after one step");
     close(learner.control.learner(0).baseline(), 0.125, "ρ̄ = 0.1·1.25");
+}
+
+proptest! {
+    /// The step loop's unchecked reads of REC-local's table pick the right
+    /// Gaussian: against one Gaussian per state kept by hand, every
+    /// `parameter_unchecked` is exp(θ) of that state's draw from the same
+    /// stream, and every `observe_step_unchecked` is that state's update with
+    /// θ and ρ; the same through a `SlotControl`, and through the checked
+    /// `parameter` and `observe_step`.
+    #[test]
+    fn the_unchecked_reads_are_the_state_s_gaussian(
+        states in 1usize..30,
+        steps in prop::collection::vec((any::<prop::sample::Index>(), -10.0f64..10.0), 1..40),
+        seed in any::<u64>(),
+    ) {
+        let params = RecParams::defaults(ParameterScale::Log, 0.5);
+        let mut by_hand = vec![params.learner(); states];
+        let mut checked = RecLocal::new(states, ParameterScale::Log, params);
+        let mut unchecked = checked.clone();
+        let mut slot = SlotControl::Local(checked.clone());
+        let mut rngs = [0, 1, 2, 3].map(|_| run_rng(seed, 0, 0));
+        for (pick, rho) in steps {
+            let state = pick.index(states);
+            let theta = by_hand[state].draw(&mut rngs[0]);
+            let expected = ParameterScale::Log.value(theta);
+            // SAFETY: `state < states`, the tables' size.
+            let (value, via_slot) = unsafe {
+                (unchecked.parameter_unchecked(state, &mut rngs[1]), slot.parameter_unchecked(state, &mut rngs[2]))
+            };
+            let via_checked = checked.parameter(state, &mut rngs[3]);
+            for got in [value, via_slot, via_checked] {
+                prop_assert_eq!(got.to_bits(), expected.to_bits());
+            }
+            by_hand[state].update(theta, rho);
+            // SAFETY: as above.
+            unsafe {
+                unchecked.observe_step_unchecked(state, &feedback(rho));
+                slot.observe_step_unchecked(state, &feedback(rho));
+            }
+            checked.observe_step(state, &feedback(rho));
+        }
+        let SlotControl::Local(slot) = slot else { unreachable!("built as Local") };
+        for control in [&unchecked, &slot, &checked] {
+            prop_assert_eq!(control.learners(), &by_hand[..]);
+        }
+        prop_assert!(rngs.iter().all(|rng| *rng == rngs[0]), "one stream's draws each");
+    }
+}
+
+#[test]
+#[should_panic(expected = "state 5 of a REC-local control for 5 states")]
+fn rec_local_refuses_a_state_past_its_table() {
+    let mut control = RecLocal::new(5, ParameterScale::Log, RecParams::defaults(ParameterScale::Log, 0.5));
+    control.parameter(5, &mut run_rng(1, 0, 0));
+}
+
+#[test]
+#[should_panic(expected = "state 7 of a REC-local control for 5 states")]
+fn rec_local_refuses_feedback_for_a_state_past_its_table() {
+    let mut control = RecLocal::new(5, ParameterScale::Log, RecParams::defaults(ParameterScale::Log, 0.5));
+    control.observe_step(7, &feedback(1.0));
 }

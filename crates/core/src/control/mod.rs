@@ -67,6 +67,22 @@ pub trait ExplorationControl {
     /// The parameter value (ε, τ or φ; or λ, α) to act with in `state` now.
     fn parameter<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> f64;
 
+    /// [`parameter`](Self::parameter) for a `state` the caller has checked
+    /// against [`num_states`](Self::num_states): what the learner calls, so
+    /// that a table per state is read without a bounds check (REC-local).
+    /// By default it is `parameter`.
+    ///
+    /// # Safety
+    ///
+    /// If `num_states()` is `Some(n)`, `state < n`. A learner checks
+    /// `num_states()` when a run (or an `act`) begins; an implementation
+    /// that relies on the promise must not let its number of states change
+    /// through a shared reference.
+    #[inline(always)]
+    unsafe fn parameter_unchecked<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> f64 {
+        self.parameter(state, rng)
+    }
+
     /// The closed interval `[low, high]` that every value of
     /// [`parameter`](Self::parameter) lies in (for REC: its θ bounds mapped
     /// through its scale).
@@ -87,6 +103,18 @@ pub trait ExplorationControl {
     /// After the step from `state`, what it earned ([`StepFeedback`]: the
     /// reward, and the values after the Q update for ρ, A1:33).
     fn observe_step(&mut self, _state: usize, _feedback: &StepFeedback) {}
+
+    /// [`observe_step`](Self::observe_step) for a checked `state`, as
+    /// [`parameter_unchecked`](Self::parameter_unchecked) is `parameter`.
+    /// By default it is `observe_step`.
+    ///
+    /// # Safety
+    ///
+    /// As for [`parameter_unchecked`](Self::parameter_unchecked).
+    #[inline(always)]
+    unsafe fn observe_step_unchecked(&mut self, state: usize, feedback: &StepFeedback) {
+        self.observe_step(state, feedback);
+    }
 
     /// The episode ended with undiscounted return `episode_return` (Eq. 13).
     fn end_episode(&mut self, _episode_return: f64) {}

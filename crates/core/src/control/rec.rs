@@ -60,18 +60,44 @@ impl<S: Scale> RecLocal<S> {
     pub fn learners(&self) -> &[GaussianReinforce] {
         &self.learners
     }
+
+    /// Panics unless `state` has a Gaussian.
+    #[inline(always)]
+    fn check_state(&self, state: usize) {
+        let states = self.learners.len();
+        assert!(state < states, "state {state} of a REC-local control for {states} states");
+    }
 }
 
 impl<S: Scale> ExplorationControl for RecLocal<S> {
     #[inline(always)]
     fn parameter<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> f64 {
-        self.theta = self.learners[state].draw(rng);
-        self.scale.value(self.theta)
+        self.check_state(state);
+        // SAFETY: checked just now.
+        unsafe { self.parameter_unchecked(state, rng) }
     }
 
     #[inline(always)]
     fn observe_step(&mut self, state: usize, feedback: &StepFeedback) {
-        self.learners[state].update(self.theta, feedback.rho(self.rho));
+        self.check_state(state);
+        // SAFETY: checked just now.
+        unsafe { self.observe_step_unchecked(state, feedback) }
+    }
+
+    // The same without the bounds check, which with the table's length kept
+    // live cost up to 11 instructions a step (Figure 2's Softmax cells).
+    #[inline(always)]
+    unsafe fn parameter_unchecked<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> f64 {
+        // SAFETY: `state < self.learners.len()`, which is `num_states()`
+        // and cannot change through `&self`, by the caller's promise.
+        self.theta = unsafe { self.learners.get_unchecked(state) }.draw(rng);
+        self.scale.value(self.theta)
+    }
+
+    #[inline(always)]
+    unsafe fn observe_step_unchecked(&mut self, state: usize, feedback: &StepFeedback) {
+        // SAFETY: as in `parameter_unchecked`.
+        unsafe { self.learners.get_unchecked_mut(state) }.update(self.theta, feedback.rho(self.rho));
     }
 
     fn value_range(&self) -> (f64, f64) {

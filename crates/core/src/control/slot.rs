@@ -75,6 +75,18 @@ impl ExplorationControl for SlotControl {
     }
 
     #[inline]
+    unsafe fn parameter_unchecked<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> f64 {
+        // SAFETY: the held control's `num_states()` is this one's.
+        each!(self, c => unsafe { c.parameter_unchecked(state, rng) })
+    }
+
+    #[inline]
+    unsafe fn observe_step_unchecked(&mut self, state: usize, feedback: &StepFeedback) {
+        // SAFETY: as above.
+        each!(self, c => unsafe { c.observe_step_unchecked(state, feedback) })
+    }
+
+    #[inline]
     fn end_episode(&mut self, episode_return: f64) {
         each!(self, c => c.end_episode(episode_return))
     }
