@@ -283,7 +283,9 @@ fn the_optimal_four_cycle_pays_23() {
     assert_eq!(total / 4.0, 5.75);
 }
 
-/// sd 0: every reward is exactly the table entry.
+/// sd 0: every reward is exactly the table entry, and every successor the
+/// table's, for every state and action (the step reads both tables by its
+/// state without a bounds check).
 #[test]
 fn noiseless_reward_equals_the_table() {
     let m = RewardModel::measured();
@@ -291,13 +293,28 @@ fn noiseless_reward_equals_the_table() {
     let mut rng = run_rng(3, 0, 0);
     let mut actions = run_rng(3, 1, 0);
     let mut state = robot.reset(&mut rng);
+    let mut seen = [[false; 4]; 25];
     for _ in 0..5000 {
         let a = actions.random_range(0..4);
         let step = robot.step(a, &mut rng);
         assert_eq!(step.reward, m.expected_reward(state, a));
         assert_eq!(step.state, CrawlingRobot::successor(state, a));
+        seen[state][a] = true;
         state = step.state;
     }
+    assert!(seen.iter().flatten().all(|&s| s), "the walk tried every action in every state");
+}
+
+/// The step reads its tables by state unchecked, but not by action: an
+/// action past the four is a panic, from any state.
+#[test]
+#[should_panic(expected = "index out of bounds: the len is 4 but the index is 4")]
+fn a_step_refuses_a_fifth_action() {
+    let mut robot = CrawlingRobot::new(0.0);
+    let mut rng = run_rng(3, 0, 0);
+    robot.reset(&mut rng);
+    robot.step(DOWN, &mut rng);
+    robot.step(4, &mut rng);
 }
 
 /// Noise = reward − table entry. With sd σ over N = 200 000 steps the sample

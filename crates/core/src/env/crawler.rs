@@ -51,8 +51,20 @@ impl CrawlerAction {
 /// so that a step reads one byte instead of dividing and branching.
 const SUCCESSORS: [[u8; 4]; SIDE * SIDE] = successor_table();
 
-// Every successor is a state: a byte holds it.
-const _: () = assert!(SIDE * SIDE <= 1 << u8::BITS);
+// Every state fits a byte, and every successor is a state: the robot's
+// step reads its tables by state without a bounds check.
+const _: () = {
+    assert!(SIDE * SIDE <= 1 << u8::BITS);
+    let mut state = 0;
+    while state < SIDE * SIDE {
+        let mut a = 0;
+        while a < CrawlerAction::ALL.len() {
+            assert!((SUCCESSORS[state][a] as usize) < SIDE * SIDE);
+            a += 1;
+        }
+        state += 1;
+    }
+};
 
 const fn successor_table() -> [[u8; 4]; SIDE * SIDE] {
     let mut table = [[0; 4]; SIDE * SIDE];
@@ -229,14 +241,19 @@ impl Environment for CrawlingRobot {
     // the generator's state leaves registers (about 15 instructions a step).
     #[inline(always)]
     fn step<R: Rng + ?Sized>(&mut self, action: usize, rng: &mut R) -> Step {
-        let mut reward = self.model.expected_reward(self.state, action);
+        // SAFETY: `self.state` is a state: the constructors and `reset` set
+        // 0, and a step sets a successor, which is one (checked at compile
+        // time with the table). Not so the action: it is the caller's.
+        let (rewards, successors) =
+            unsafe { (self.model.rewards.get_unchecked(self.state), SUCCESSORS.get_unchecked(self.state)) };
+        let mut reward = rewards[action];
         // No draw at all when noise is off, so the noiseless robot consumes
         // none of the run's random stream.
         if self.noise_sd > 0.0 {
             let z: f64 = StandardNormal.sample(rng);
             reward += self.noise_sd * z;
         }
-        self.state = Self::successor(self.state, action);
+        self.state = usize::from(successors[action]);
         Step { state: self.state, reward, terminal: false }
     }
 }
