@@ -13,7 +13,7 @@ use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::ParameterError;
-use crate::agent::{QLambda, QLambdaParams, Transition, ValueChanges, max_value};
+use crate::agent::{QLambda, QLambdaParams, Transition, ValueChanges, max_value_fast};
 use crate::control::{ExplorationControl, Fixed, StepFeedback};
 use crate::env::{Environment, Step};
 use crate::policy::{ParameterScale, Policy};
@@ -554,7 +554,7 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         {
             // SAFETY: the caller's promise.
             let next_row = unsafe { self.agent.row_unchecked(t.next_state, actions) };
-            let next_value = (!t.terminal).then(|| max_value(next_row));
+            let next_value = (!t.terminal).then(|| max_value_fast(next_row));
             let feedback = StepFeedback { reward: t.reward, next_value, gamma: self.agent.params().gamma };
             // SAFETY: the caller's promise.
             unsafe {

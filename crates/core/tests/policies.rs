@@ -345,6 +345,7 @@ fn greedy_ignores_nan_values() {
     for (values, want) in [
         (vec![f64::NAN; 3], 0),
         (vec![f64::NAN, 2.0, f64::NAN], 1),
+        (vec![f64::NAN, 2.0, f64::NAN, 1.0], 1),
         ((0..70).map(|a| if a == 67 { 1.0 } else { f64::NAN }).collect(), 67),
     ] {
         let (mut rng, mut reference) = (run_rng(7, 0, 0), run_rng(7, 0, 0));

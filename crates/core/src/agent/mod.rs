@@ -4,6 +4,6 @@ mod q_lambda;
 mod traces;
 
 pub(crate) use q_lambda::ValueChanges;
-pub(crate) use q_lambda::max_value;
 pub use q_lambda::{QLambda, QLambdaParams, Transition};
+pub(crate) use q_lambda::{max_value, max_value_fast};
 pub use traces::{TraceEntry, TraceList};

@@ -311,11 +311,11 @@ impl QLambda {
         let value = values[t.action];
 
         // A1:15 — Δ ← r + γ·max_b Q(s',b) − Q(s,a)
-        let target = if t.terminal { t.reward } else { t.reward + gamma * max_value(next_values) };
+        let target = if t.terminal { t.reward } else { t.reward + gamma * max_value_fast(next_values) };
         let td_error = target - value;
 
         // A1:18-19 — greedy test on the values before this update; ties count.
-        let greedy = value == max_value(values);
+        let greedy = value == max_value_fast(values);
 
         if greedy {
             // A1:17 and A1:20-27 in one pass — the earlier traces decay by
@@ -388,9 +388,71 @@ impl ValueChanges {
     }
 }
 
-/// The largest of `values`.
+/// [`max_value`] of a row whose first value is not NaN; NaN if it is.
+///
+/// One `maxsd` fewer a scan than `max_value`, which starts from −∞ so that
+/// it skips every NaN: this one starts from the first value. Over Figure
+/// 2's four policies that is 1568 → 1548 instructions a step. The learning
+/// step takes it as it is: a NaN in Q stays NaN whatever the step makes of
+/// it (an experiment reports it as a numerical error). The greedy choice
+/// falls back to `max_value` where it gives NaN.
+#[inline(always)]
+pub(crate) fn max_value_fast(values: &[f64]) -> f64 {
+    let (&first, rest) = values.split_first().expect("a row has an action");
+    rest.iter().fold(first, |best, &q| if q > best { q } else { best })
+}
+
+/// The largest of `values` that are not NaN (−∞ if there is none).
 pub(crate) fn max_value(values: &[f64]) -> f64 {
-    // A plain comparison, not `f64::max`: values are never NaN, and this
-    // compiles to `maxsd` without NaN handling in the hottest loop.
+    // A plain comparison, not `f64::max`: one `maxsd` a value, which keeps
+    // `best` where `q` is NaN, and no other NaN handling.
     values.iter().fold(f64::NEG_INFINITY, |best, &q| if q > best { q } else { best })
+}
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+
+    use super::{max_value, max_value_fast};
+
+    /// A value of a row: mostly a few values that tie, and ±0, NaN and ±∞.
+    fn value() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            4 => (0..3u8).prop_map(f64::from),
+            1 => prop_oneof![Just(0.0), Just(-0.0), Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY)],
+            1 => any::<f64>(),
+        ]
+    }
+
+    proptest! {
+        /// Unless the row starts with NaN, the fast max has `max_value`'s
+        /// bits (a zero's sign included); if it does, it is NaN.
+        #[test]
+        fn the_fast_max_is_max_value_unless_the_row_starts_with_nan(
+            values in prop::collection::vec(value(), 1..=9),
+        ) {
+            let fast = max_value_fast(&values);
+            if values[0].is_nan() {
+                prop_assert!(fast.is_nan());
+            } else {
+                prop_assert_eq!(fast.to_bits(), max_value(&values).to_bits());
+            }
+        }
+    }
+
+    /// By hand. Of equal values the first stays: (−0, +0) gives −0. NaN
+    /// after the first value is skipped by both; a NaN first value is
+    /// skipped by `max_value` only. A row of −∞ gives −∞, and so does
+    /// `max_value` of a row of NaN.
+    #[test]
+    fn the_maxima_by_hand() {
+        let nan = f64::NAN;
+        assert_eq!(max_value_fast(&[-0.0, 0.0]).to_bits(), (-0.0f64).to_bits());
+        assert_eq!(max_value(&[-0.0, 0.0]).to_bits(), (-0.0f64).to_bits());
+        assert_eq!(max_value_fast(&[1.0, nan, 3.0, nan]), 3.0);
+        assert!(max_value_fast(&[nan, 1.0, 2.0]).is_nan());
+        assert_eq!(max_value(&[nan, 1.0, 2.0]), 2.0);
+        assert_eq!(max_value_fast(&[f64::NEG_INFINITY; 4]), f64::NEG_INFINITY);
+        assert_eq!(max_value(&[nan; 3]), f64::NEG_INFINITY);
+    }
 }

@@ -10,7 +10,9 @@ use crate::math::{EXP_FAST_LIMIT, EXP_ZERO, exp, exp_fast_pair};
 /// Draws a random number only when there is a tie.
 #[inline(always)]
 pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
-    let best = crate::agent::max_value(values);
+    // NaN if the first value is: then no bit is set, and `tie_break` skips
+    // the NaN (its fast max saves a `maxsd`; see `max_value_fast`).
+    let best = crate::agent::max_value_fast(values);
     // Up to 64 actions, one bit per action whose value is the best, set
     // without a branch (a data-dependent branch here mispredicts): a single
     // bit is the greedy action.
@@ -57,11 +59,14 @@ fn best_bits_each(values: &[f64], best: f64) -> u64 {
 }
 
 /// [`greedy`] when its bits did not give the action: a tie, more than 64
-/// actions, or no value equal to `best` (every one NaN: then action 0, and
-/// the run's finiteness check reports the NaN rather than a panic here).
+/// actions, or no value equal to `best`. That is a row that starts with NaN,
+/// whose `best` is NaN: the best of the other values is taken then, and if
+/// every one is NaN, action 0 (the run's finiteness check reports the NaN
+/// rather than a panic here).
 // Inlined: a call would take the generator's address (see `uniform_below`).
 #[inline(always)]
 fn tie_break<R: Rng + ?Sized>(values: &[f64], best: f64, rng: &mut R) -> usize {
+    let best = if best.is_nan() { crate::agent::max_value(values) } else { best };
     let mut greedy = values.iter().enumerate().filter(|&(_, &q)| q == best).map(|(a, _)| a);
     let ties = greedy.clone().count();
     let k = if ties > 1 { uniform_below(ties, rng) } else { 0 };
