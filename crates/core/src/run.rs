@@ -448,8 +448,9 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     /// # Panics
     ///
     /// Without an `act` before it (each `act` allows one `learn`), if the
-    /// transition starts in another state than that `act`, or if its action
-    /// or successor is not one of the agent's.
+    /// transition starts in another state than that `act`, if its action or
+    /// successor is not one of the agent's, or if a part with a table per
+    /// state has been replaced by one for other states than the agent's.
     pub fn learn(&mut self, transition: &Transition) {
         let Some((state, parameters)) = self.in_progress.take() else {
             panic!("learn without act: call act(state) first, then learn with the transition it led to");
@@ -492,7 +493,8 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     /// # Safety
     ///
     /// `state` is one of the agent's and `actions` its number of actions
-    /// ([`QLambda::row_unchecked`]).
+    /// ([`QLambda::row_unchecked`]); the policy's table is the agent's size
+    /// ([`check_tables`](Self::check_tables) has passed).
     #[inline(always)]
     unsafe fn select<R: Rng + ?Sized>(
         &mut self,
@@ -502,8 +504,10 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         rng: &mut R,
     ) -> usize {
         // SAFETY: the caller's promise.
-        let values = unsafe { self.agent.row_unchecked(state, actions) };
-        self.policy.select(values, state, parameters.exploration, rng)
+        unsafe {
+            let values = self.agent.row_unchecked(state, actions);
+            self.policy.select_unchecked(values, state, parameters.exploration, rng)
+        }
     }
 
     /// A1:14-36 for `t` with this step's `parameters`, on rows of `actions`

@@ -595,6 +595,15 @@ fn act_refuses_a_control_swapped_in_for_fewer_states() {
 }
 
 #[test]
+#[should_panic(expected = "the policy is built for 3 states but the agent has 25: build it for 25 states")]
+fn act_refuses_a_policy_swapped_in_for_fewer_states() {
+    let policy = |states| VdbeSoftmax::new(states, 4, 1.0).unwrap();
+    let mut learner = Learner::new(robot_agent(25), policy(25), Fixed::new(1.0)).unwrap();
+    learner.policy = policy(3);
+    learner.act(24, &mut run_rng(1, 0, 0));
+}
+
+#[test]
 #[should_panic(expected = "the λ control is built for 3 states but the agent has 25: build it for 25 states")]
 fn learn_refuses_a_control_swapped_in_between_act_and_learn() {
     let mut learner = Learner::new(robot_agent(25), EpsilonGreedy::new(4), Fixed::new(0.1))

@@ -164,6 +164,26 @@ pub trait Policy {
     /// Chooses an action in `state` from its action values.
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], state: usize, parameter: f64, rng: &mut R) -> usize;
 
+    /// [`select`](Self::select) for a `state` the caller has checked
+    /// against [`num_states`](Self::num_states): what the learner calls, so
+    /// that a table per state is read without a bounds check (VDBE-Softmax's
+    /// ε(s)). By default it is `select`.
+    ///
+    /// # Safety
+    ///
+    /// If `num_states()` is `Some(n)`, `state < n`, as for
+    /// [`ExplorationControl::parameter_unchecked`](crate::control::ExplorationControl::parameter_unchecked).
+    #[inline(always)]
+    unsafe fn select_unchecked<R: Rng + ?Sized>(
+        &mut self,
+        values: &[f64],
+        state: usize,
+        parameter: f64,
+        rng: &mut R,
+    ) -> usize {
+        self.select(values, state, parameter, rng)
+    }
+
     /// Writes `π(state, a)` for every action into `out` (same length as `values`).
     fn probabilities(&self, values: &[f64], state: usize, parameter: f64, out: &mut [f64]);
 
