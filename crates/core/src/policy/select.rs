@@ -262,6 +262,7 @@ mod tests {
     use super::{
         FAST_EXP_TEMPERATURE, best_bits, best_bits_each, boltzmann_weights, scaled_boltzmann_weights, scaled_weight,
     };
+    use crate::agent::{max_value, max_value_fast};
     use crate::math::exp;
 
     /// A value of a row: mostly a few values that tie, and ±0, NaN and ±∞.
@@ -271,6 +272,38 @@ mod tests {
             1 => prop_oneof![Just(0.0), Just(-0.0), Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY)],
             1 => any::<f64>(),
         ]
+    }
+
+    proptest! {
+        /// Unless the row starts with NaN, the fast max has `max_value`'s
+        /// bits (a zero's sign included); if it does, it is NaN.
+        #[test]
+        fn the_fast_max_is_max_value_unless_the_row_starts_with_nan(
+            values in prop::collection::vec(value(), 1..=9),
+        ) {
+            let fast = max_value_fast(&values);
+            if values[0].is_nan() {
+                prop_assert!(fast.is_nan());
+            } else {
+                prop_assert_eq!(fast.to_bits(), max_value(&values).to_bits());
+            }
+        }
+    }
+
+    /// By hand. Of equal values the first stays: (−0, +0) gives −0. NaN
+    /// after the first value is skipped by both; a NaN first value is
+    /// skipped by `max_value` only. A row of −∞ gives −∞, and so does
+    /// `max_value` of a row of NaN.
+    #[test]
+    fn the_maxima_by_hand() {
+        let nan = f64::NAN;
+        assert_eq!(max_value_fast(&[-0.0, 0.0]).to_bits(), (-0.0f64).to_bits());
+        assert_eq!(max_value(&[-0.0, 0.0]).to_bits(), (-0.0f64).to_bits());
+        assert_eq!(max_value_fast(&[1.0, nan, 3.0, nan]), 3.0);
+        assert!(max_value_fast(&[nan, 1.0, 2.0]).is_nan());
+        assert_eq!(max_value(&[nan, 1.0, 2.0]), 2.0);
+        assert_eq!(max_value_fast(&[f64::NEG_INFINITY; 4]), f64::NEG_INFINITY);
+        assert_eq!(max_value(&[nan; 3]), f64::NEG_INFINITY);
     }
 
     proptest! {
