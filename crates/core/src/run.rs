@@ -463,8 +463,8 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         assert!(state < states, "state {state} of a learner for {states} states");
         self.check_tables_against_agent();
         // SAFETY: both states and the tables checked just now; the width is
-        // the agent's. Not `A::CONSTANT`: between steps the caller may have listed pairs
-        // with another α through the public `agent`.
+        // the agent's. Not `A::CONSTANT`: between steps the caller may have
+        // listed pairs with another α through the public `agent`.
         unsafe { self.update(transition, self.agent.num_actions(), &parameters, false) };
     }
 
@@ -605,8 +605,8 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         let transition =
             Transition { state, action, reward: step.reward, next_state: step.state, terminal: step.terminal };
         // SAFETY: `state` and the tables by the caller's promise, the
-        // successor checked just now. A fixed α slot lists every pair with its one α: the
-        // loops that call this begin with an empty trace list
+        // successor checked just now. A fixed α slot lists every pair with
+        // its one α: the loops that call this begin with an empty trace list
         // (`begin_run`), and nothing else can list a pair during them.
         unsafe { self.update(&transition, actions, &parameters, A::CONSTANT) };
         step

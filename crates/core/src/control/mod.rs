@@ -75,9 +75,9 @@ pub trait ExplorationControl {
     /// # Safety
     ///
     /// If `num_states()` is `Some(n)`, `state < n`. A learner checks
-    /// `num_states()` when a run (or an `act`) begins; an implementation
-    /// that relies on the promise must not let its number of states change
-    /// through a shared reference.
+    /// `num_states()` when a run begins and in every `act` and `learn`; an
+    /// implementation that relies on the promise must not let its number of
+    /// states change through a shared reference.
     #[inline(always)]
     unsafe fn parameter_unchecked<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> f64 {
         self.parameter(state, rng)
