@@ -361,8 +361,11 @@ proptest! {
     }
 
     /// Under the normalised advantage, a deterministic robot whose rewards
-    /// are 100 times larger gives the same sequence of λ and α (and so of
-    /// actions) up to rounding: REC sees δ/√v, which does not change.
+    /// are 128 times larger gives the same sequence of λ and α (and so of
+    /// actions), bit for bit: REC sees δ/√v, which does not change. A power
+    /// of two scales every Q, δ, ρ and v exactly (and √v by 128), so no
+    /// rounding differs either; with ×100 a rounding can tip a tie between
+    /// two actions, and a few seeds in a thousand part ways.
     #[test]
     fn normalised_advantage_is_invariant_to_the_reward_scale(
         lambda in kind(),
@@ -376,11 +379,11 @@ proptest! {
             drive(&mut l, scale, 0.0, seed, 3, 200, |_, lambda, alpha| thetas.push((lambda, alpha)));
             thetas
         };
-        let (one, hundred) = (trajectory(1.0), trajectory(100.0));
-        prop_assert_eq!(one.len(), hundred.len());
-        for (i, (a, b)) in one.iter().zip(&hundred).enumerate() {
-            prop_assert!((a.0 - b.0).abs() < 1e-9 && (a.1 - b.1).abs() < 1e-9 * a.1,
-                "step {}: λ, α = {:?} with rewards ×1, {:?} with ×100", i, a, b);
+        let (one, scaled) = (trajectory(1.0), trajectory(128.0));
+        prop_assert_eq!(one.len(), scaled.len());
+        for (i, (a, b)) in one.iter().zip(&scaled).enumerate() {
+            prop_assert!(a.0.to_bits() == b.0.to_bits() && a.1.to_bits() == b.1.to_bits(),
+                "step {}: λ, α = {:?} with rewards ×1, {:?} with ×128", i, a, b);
         }
     }
 }
