@@ -483,6 +483,37 @@ proptest! {
     }
 }
 
+proptest! {
+    /// A log-scale REC-local parameter is exp(θ) of the clipped draw, bit for
+    /// bit, whatever the θ bounds: inside ±512, where it skips `exp`'s range
+    /// test, and past them (θ up to ±800: e^θ overflows to ∞ or is subnormal
+    /// or 0), where it must not. μ₀ is anywhere in the bounds, σ₀ up to 5.
+    #[test]
+    fn a_log_parameter_is_exp_of_the_draw_within_any_bounds(
+        (theta_min, theta_max, mu_init) in prop_oneof![
+            (-800.0f64..800.0, -800.0f64..800.0),
+            (-511.0f64..511.0, -511.0f64..511.0),
+            (-1e-15f64..1e-15, -1e-15f64..1e-15),
+        ].prop_flat_map(|(a, b)| { let (low, high) = (a.min(b), a.max(b)); (Just(low), Just(high), low..=high) }),
+        sigma_init in 0.001f64..5.0,
+        seed in any::<u64>(),
+    ) {
+        let mut params = RecParams::defaults(ParameterScale::Log, 0.5);
+        params.bounds.theta_min = theta_min;
+        params.bounds.theta_max = theta_max;
+        params.mu_init = mu_init;
+        params.sigma_init = sigma_init;
+        let learner = params.learner();
+        let mut control = RecLocal::new(1, ParameterScale::Log, params);
+        let (mut by_hand, mut rng) = (run_rng(seed, 0, 0), run_rng(seed, 0, 0));
+        for _ in 0..20 {
+            let theta = learner.draw(&mut by_hand);
+            let expected = rec_lambda::math::exp(theta);
+            prop_assert_eq!(control.parameter(0, &mut rng).to_bits(), expected.to_bits(), "θ = {}", theta);
+        }
+    }
+}
+
 #[test]
 #[should_panic(expected = "state 5 of a REC-local control for 5 states")]
 fn rec_local_refuses_a_state_past_its_table() {

@@ -37,6 +37,9 @@ pub struct RecLocal<S = ParameterScale> {
     bounds: RecBounds,
     rho: Rho,
     theta: f64,
+    /// Every drawn θ is in `exp`'s fast path: the bounds are (see
+    /// [`ParameterScale::value_in_range`]).
+    theta_in_fast_range: bool,
 }
 
 impl<S: Scale> RecLocal<S> {
@@ -48,6 +51,7 @@ impl<S: Scale> RecLocal<S> {
             bounds: params.bounds,
             rho: params.rho,
             theta: params.mu_init,
+            theta_in_fast_range: ParameterScale::in_fast_range(params.bounds.theta_min, params.bounds.theta_max),
         }
     }
 
@@ -91,7 +95,11 @@ impl<S: Scale> ExplorationControl for RecLocal<S> {
         // SAFETY: `state < self.learners.len()`, which is `num_states()`
         // and cannot change through `&self`, by the caller's promise.
         self.theta = unsafe { self.learners.get_unchecked(state) }.draw(rng);
-        self.scale.value(self.theta)
+        // The draw is clipped into the learners' bounds, which are
+        // `self.bounds`: no range test where they are in exp's fast path
+        // (Figure 2's α = 1, λ = 0.9 cell: Softmax 433 → 430, VDBE-Softmax
+        // 523 → 519 instructions a step).
+        self.scale.scale().value_in_range(self.theta, self.theta_in_fast_range)
     }
 
     #[inline(always)]

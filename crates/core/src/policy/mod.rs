@@ -68,6 +68,26 @@ impl ParameterScale {
             ParameterScale::Log => crate::math::exp(theta),
         }
     }
+
+    /// [`value`](Self::value) of a θ that is NaN or of magnitude below 512
+    /// when `in_fast_range` is true, as a θ clipped into such bounds is: the
+    /// log scale then takes `exp`'s fast path without `exp`'s range test,
+    /// which gives the same bits there. A false `in_fast_range` gives a
+    /// wrong value, never undefined behaviour.
+    #[inline(always)]
+    pub(crate) fn value_in_range(self, theta: f64, in_fast_range: bool) -> f64 {
+        match self {
+            ParameterScale::Linear => theta,
+            ParameterScale::Log if in_fast_range => crate::math::exp_fast(theta),
+            ParameterScale::Log => crate::math::exp(theta),
+        }
+    }
+
+    /// Whether every θ in `[low, high]` is in `exp`'s fast path (see
+    /// [`value_in_range`](Self::value_in_range)); false for NaN bounds.
+    pub(crate) fn in_fast_range(low: f64, high: f64) -> bool {
+        low > -crate::math::EXP_FAST_LIMIT && high < crate::math::EXP_FAST_LIMIT
+    }
 }
 
 /// A map θ ↦ parameter value: a [`ParameterScale`] chosen at run time, or
@@ -219,5 +239,43 @@ pub trait Policy {
     /// Whether every number the policy has learned is finite.
     fn is_finite(&self) -> bool {
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+
+    use super::ParameterScale;
+
+    /// The fast range is −512 < low and high < 512, and no NaN.
+    #[test]
+    fn the_fast_range_is_inside_plus_minus_512() {
+        let in_range = ParameterScale::in_fast_range;
+        assert!(in_range(-5.0, 5.0)); // MODEL.md's log-scale defaults
+        assert!(in_range(-511.999, 511.999));
+        assert!(!in_range(-512.0, 0.0));
+        assert!(!in_range(0.0, 512.0));
+        assert!(!in_range(f64::NAN, 0.0));
+        assert!(!in_range(0.0, f64::NAN));
+    }
+
+    proptest! {
+        /// In the fast range `value_in_range` is `value`, bit for bit: on both
+        /// scales, for any θ of magnitude below 512, ±0, tiny and subnormal θ
+        /// (where exp is 1 + θ) and NaN.
+        #[test]
+        fn the_value_in_range_is_the_value(
+            theta in prop_oneof![
+                4 => -511.9999f64..511.9999,
+                1 => -1e-15f64..1e-15,
+                1 => prop_oneof![Just(0.0), Just(-0.0), Just(5e-324), Just(-2.2e-308), Just(f64::NAN)],
+            ],
+        ) {
+            for scale in ParameterScale::ALL {
+                prop_assert_eq!(scale.value_in_range(theta, true).to_bits(), scale.value(theta).to_bits());
+                prop_assert_eq!(scale.value_in_range(theta, false).to_bits(), scale.value(theta).to_bits());
+            }
+        }
     }
 }
