@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Tables and test data for rec-lambda's own `exp` and `cos` (crates/core/src/math.rs).
+"""Tables and test data for rec-lambda's own `exp`, `cos` and `ln` (crates/core/src/math.rs).
 
     python3 scripts/math-table.py tables    # the Rust tables of math.rs, to stdout
     python3 scripts/math-table.py check     # math.rs's tables equal a fresh `tables`
@@ -306,6 +306,22 @@ def cos_arguments():
     return xs
 
 
+def ln_arguments():
+    xs = [1.0, 2.0, 0.5, 10.0, 0.1, 1e-3, math.e, 3.0, 0.75, 1.5, 1.25, 0.9, 1.1]
+    # the reduction's edge sqrt(2)/2 (high word 0x3fe6a09e) and 1, neighbours both sides
+    xs += neighbours(math.sqrt(0.5), 2) + neighbours(math.sqrt(2.0), 2) + neighbours(1.0, 3)
+    xs += [1.0 + 1e-10, 1.0 - 1e-10, 1.0 + 2**-30, 1.0 - 2**-30]
+    # subnormal and tiny, huge, and the special values
+    xs += [5e-324, 1e-320, 2.2250738585072014e-308, 2.225073858507201e-308, 1e-300, 1e-100]
+    xs += [1e100, 1e300, 1.7976931348623157e308, 0.0, -0.0, -1.0, -5e-324, math.inf, -math.inf, math.nan]
+    rng = random.Random(20261222)
+    # the normal sampler's tail: logarithms of Open01 draws, (0, 1)
+    xs += [rng.random() for _ in range(120)]
+    xs += [rng.random() * 2.0 ** -rng.randint(1, 52) for _ in range(40)]
+    xs += [math.ldexp(rng.uniform(1, 2), rng.randint(-1074, 1023)) for _ in range(60)]
+    return xs
+
+
 def reference(fname: str, x: float) -> float:
     if math.isnan(x):
         return math.nan
@@ -319,6 +335,14 @@ def reference(fname: str, x: float) -> float:
         if x < -1000:
             return 0.0
         return to_double(mp.exp(mpf(x)))
+    if fname == "ln":
+        if x < 0:
+            return math.nan
+        if x == 0:
+            return -math.inf
+        if x == math.inf:
+            return math.inf
+        return to_double(mp.log(mpf(x)))
     if math.isinf(x):
         return math.nan
     return to_double(mp.cos(mpf(x)))
@@ -332,7 +356,7 @@ def nan_bits(d: float) -> str:
 
 def write_csv() -> None:
     rows = []
-    for fname, xs in (("exp", exp_arguments()), ("cos", cos_arguments())):
+    for fname, xs in (("exp", exp_arguments()), ("cos", cos_arguments()), ("ln", ln_arguments())):
         seen = set()
         for x in xs:
             b = bits(x)

@@ -1,4 +1,4 @@
-//! `rec_lambda::math::{exp, cos}` against `tests/data/math-bits.csv`: for each
+//! `rec_lambda::math::{exp, cos, ln}` against `tests/data/math-bits.csv`: for each
 //! argument of the table, our result's bits (the portability guard: a change
 //! of algorithm must regenerate the table on purpose) and the correctly
 //! rounded result (from mpmath, `scripts/math-table.py`), which ours must be
@@ -14,7 +14,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use proptest::prelude::*;
-use rec_lambda::math::{cos, exp};
+use rec_lambda::math::{cos, exp, ln};
 
 struct Row {
     function: String,
@@ -56,6 +56,7 @@ fn evaluate(function: &str, x: f64) -> f64 {
     match function {
         "exp" => exp(x),
         "cos" => cos(x),
+        "ln" => ln(x),
         other => panic!("unknown function {other:?} in the table"),
     }
 }
@@ -137,7 +138,7 @@ fn cos_is_correctly_rounded_on_the_table() {
 fn table_covers_the_edges() {
     let (_, rows) = read_table();
     let has = |function: &str, pred: &dyn Fn(&Row) -> bool| rows.iter().any(|r| r.function == function && pred(r));
-    for function in ["exp", "cos"] {
+    for function in ["exp", "cos", "ln"] {
         assert!(has(function, &|r| r.input.is_nan()), "{function}: NaN");
         assert!(has(function, &|r| r.input == f64::INFINITY), "{function}: +inf");
         assert!(has(function, &|r| r.input == f64::NEG_INFINITY), "{function}: -inf");
@@ -149,6 +150,9 @@ fn table_covers_the_edges() {
     assert!(has("exp", &|r| r.reference > 0.0 && r.reference < f64::MIN_POSITIVE), "exp: subnormal results");
     assert!(has("exp", &|r| r.reference.to_bits() == 1), "exp: the smallest subnormal result");
     assert!(has("exp", &|r| r.input > -745.2 && r.reference == 0.0), "exp: the first underflow to 0");
+    assert!(has("ln", &|r| r.input > 0.0 && r.input < f64::MIN_POSITIVE), "ln: subnormal arguments");
+    assert!(has("ln", &|r| r.input < 0.0 && r.input.is_finite()), "ln: negative arguments");
+    assert!(has("ln", &|r| r.input == std::f64::consts::FRAC_1_SQRT_2), "ln: the reduction's edge");
     assert!(has("cos", &|r| r.input == 1e22), "cos(1e22)");
     assert!(has("cos", &|r| r.input == 1e300), "cos(1e300)");
     assert!(has("cos", &|r| r.input.abs() > 1.0 && r.reference.abs() < 1e-15), "cos near a multiple of pi/2");
@@ -171,6 +175,25 @@ fn special_values() {
     assert!(cos(f64::NAN).is_nan());
     assert!(cos(f64::INFINITY).is_nan());
     assert!(cos(f64::NEG_INFINITY).is_nan());
+}
+
+#[test]
+fn ln_special_values() {
+    assert_eq!(ln(1.0).to_bits(), 0.0f64.to_bits()); // +0, not −0
+    assert_eq!(ln(0.0), f64::NEG_INFINITY);
+    assert_eq!(ln(-0.0), f64::NEG_INFINITY);
+    assert_eq!(ln(f64::INFINITY), f64::INFINITY);
+    for x in [-1.0, -5e-324, f64::NEG_INFINITY, f64::NAN] {
+        assert!(ln(x).is_nan(), "ln({x})");
+    }
+    // 2^-1074 (scaled up by 2^54 first): −744.4400719213812; the largest
+    // double: 709.782712893384; 1/√2, the reduction's edge: −ln2/2.
+    assert_eq!(ln(5e-324).to_bits(), 0xc087_4385_446d_71c3);
+    assert_eq!(ln(f64::MAX).to_bits(), 0x4086_2e42_fefa_39ef);
+    assert_eq!(ln(std::f64::consts::FRAC_1_SQRT_2).to_bits(), 0xbfd6_2e42_fefa_39ee);
+    // ln 2 and ln ½ are ±ln 2 to the bit.
+    assert_eq!(ln(2.0), std::f64::consts::LN_2);
+    assert_eq!(ln(0.5), -std::f64::consts::LN_2);
 }
 
 proptest! {
