@@ -36,11 +36,10 @@
 //! ([`run::run_rng`]) seeded from the experiment seed, the cell's key (a hash
 //! of its settings) and the run index, nothing else. Runs are aggregated in a
 //! fixed order, so results are bit-identical for any number of threads, any
-//! split into shards, and after any resume. `exp` and `cos` are our own
-//! ([`math`]), not the platform's libm, so the bits are also the same on every
-//! CPU and operating system, with one rare exception: `rand_distr`'s normal
-//! sampler (the noisy robot's rewards, REC's draws) takes the platform's `ln`
-//! in its tail beyond 3.65 σ, a few draws in 10^5.
+//! split into shards, and after any resume. `exp`, `cos` and `ln` are our own
+//! ([`math`]), not the platform's libm, and so is the normal sampler
+//! ([`normal`]: the noisy robot's rewards, REC's draws), so the bits are also
+//! the same on every CPU and operating system.
 //!
 //! ## Example
 //!
@@ -73,6 +72,7 @@ pub mod env;
 mod error;
 pub mod experiment;
 pub mod math;
+pub mod normal;
 pub mod policy;
 pub mod run;
 pub mod settings;

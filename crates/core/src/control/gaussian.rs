@@ -1,11 +1,12 @@
 //! Williams' REINFORCE with a bounded Gaussian (Eq. 8-12).
 
 use rand::Rng;
-use rand_distr::{Distribution, StandardNormal};
+use rand::distr::Distribution;
 use serde::{Deserialize, Serialize};
 
 // The paper's bound[·].
 use crate::math::clip as bound;
+use crate::normal::StandardNormal;
 
 /// How REC scales the advantage `ρ − ρ̄` before it moves μ and σ
 /// (docs/MODEL.md §7).

@@ -3,9 +3,10 @@
 use std::sync::LazyLock;
 
 use rand::Rng;
-use rand_distr::{Distribution, StandardNormal};
+use rand::distr::Distribution;
 
 use super::{Environment, Step};
+use crate::normal::StandardNormal;
 
 /// Grid side: each of the two joints has this many positions.
 pub const SIDE: usize = 5;
