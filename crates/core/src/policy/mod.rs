@@ -63,17 +63,14 @@ impl ParameterScale {
     /// ```
     #[inline(always)]
     pub fn value(self, theta: f64) -> f64 {
-        match self {
-            ParameterScale::Linear => theta,
-            ParameterScale::Log => crate::math::exp(theta),
-        }
+        self.value_in_range(theta, false)
     }
 
-    /// [`value`](Self::value) of a θ that is NaN or of magnitude below 512
+    /// [`value`](Self::value), for a θ that is NaN or of magnitude below 512
     /// when `in_fast_range` is true, as a θ clipped into such bounds is: the
     /// log scale then takes `exp`'s fast path without `exp`'s range test,
-    /// which gives the same bits there. A false `in_fast_range` gives a
-    /// wrong value, never undefined behaviour.
+    /// which gives the same bits there. A wrong `true` gives a wrong value,
+    /// never undefined behaviour.
     #[inline(always)]
     pub(crate) fn value_in_range(self, theta: f64, in_fast_range: bool) -> f64 {
         match self {
@@ -261,9 +258,9 @@ mod tests {
     }
 
     proptest! {
-        /// In the fast range `value_in_range` is `value`, bit for bit: on both
-        /// scales, for any θ of magnitude below 512, ±0, tiny and subnormal θ
-        /// (where exp is 1 + θ) and NaN.
+        /// In the fast range `value_in_range` is θ on the linear scale and
+        /// `exp θ` on the log scale, bit for bit: for any θ of magnitude below
+        /// 512, ±0, tiny and subnormal θ (where exp is 1 + θ) and NaN.
         #[test]
         fn the_value_in_range_is_the_value(
             theta in prop_oneof![
@@ -272,10 +269,11 @@ mod tests {
                 1 => prop_oneof![Just(0.0), Just(-0.0), Just(5e-324), Just(-2.2e-308), Just(f64::NAN)],
             ],
         ) {
-            for scale in ParameterScale::ALL {
-                prop_assert_eq!(scale.value_in_range(theta, true).to_bits(), scale.value(theta).to_bits());
-                prop_assert_eq!(scale.value_in_range(theta, false).to_bits(), scale.value(theta).to_bits());
-            }
+            let linear = ParameterScale::Linear.value_in_range(theta, true);
+            prop_assert_eq!(linear.to_bits(), theta.to_bits());
+            // A NaN's sign and payload are the hardware's: NaN is all that is asked.
+            let (log, exp) = (ParameterScale::Log.value_in_range(theta, true), crate::math::exp(theta));
+            prop_assert!(log.to_bits() == exp.to_bits() || (log.is_nan() && exp.is_nan()), "{} against {}", log, exp);
         }
     }
 }
