@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use predicates::prelude::*;
 use tempfile::TempDir;
 
-use rec_lambda::control::ExplorationControl;
+use rec_lambda::control::ParameterControl;
 use rec_lambda::env::{
     CrawlingRobot, Environment, GridEncoder, StateEncoder, Tabular, TwoGoalMountainCar, TwoGoalSettings,
 };
@@ -94,9 +94,9 @@ impl<E: Environment> LearnerVisitor for Direct<'_, E> {
     fn visit<P, C, L, A>(mut self, mut learner: Learner<P, C, L, A>) -> Vec<f64>
     where
         P: Policy + Clone + Send + Sync + 'static,
-        C: ExplorationControl + Clone + Send + Sync + 'static,
-        L: ExplorationControl + Clone + Send + Sync + 'static,
-        A: ExplorationControl + Clone + Send + Sync + 'static,
+        C: ParameterControl + Clone + Send + Sync + 'static,
+        L: ParameterControl + Clone + Send + Sync + 'static,
+        A: ParameterControl + Clone + Send + Sync + 'static,
     {
         let mut rng = run_rng(self.seed, self.cell.key(), self.run);
         match self.cell.horizon {

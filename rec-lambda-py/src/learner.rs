@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
 use rand::RngExt;
 use rec_lambda::agent::{QLambda, Transition};
-use rec_lambda::control::ExplorationControl;
+use rec_lambda::control::ParameterControl;
 use rec_lambda::env::Environment;
 use rec_lambda::experiment::{ControlSpec, LearnerSpec, LearnerVisitor, with_learner};
 use rec_lambda::policy::Policy;
@@ -58,9 +58,9 @@ pub trait DynLearner: Send + Sync {
 impl<P, C, L, A> DynLearner for Learner<P, C, L, A>
 where
     P: Policy + Send + Sync,
-    C: ExplorationControl + Send + Sync,
-    L: ExplorationControl + Send + Sync,
-    A: ExplorationControl + Send + Sync,
+    C: ParameterControl + Send + Sync,
+    L: ParameterControl + Send + Sync,
+    A: ParameterControl + Send + Sync,
 {
     fn act(&mut self, state: usize, rng: &mut RunRng) -> usize {
         Learner::act(self, state, rng)
@@ -119,7 +119,7 @@ where
 /// The core's run loops on one concrete task: `run_continuing` for steps of
 /// a task without episodes, `run_episode` otherwise, exactly as the CLI runs
 /// a cell (the environment draws from the learner's generator).
-fn run_on<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationControl, E: Environment>(
+fn run_on<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl, E: Environment>(
     learner: &mut Learner<P, C, L, A>,
     env: &mut E,
     horizon: Horizon,
@@ -170,9 +170,9 @@ impl LearnerVisitor for Boxed {
     fn visit<P, C, L, A>(self, learner: Learner<P, C, L, A>) -> Self::Output
     where
         P: Policy + Clone + Send + Sync + 'static,
-        C: ExplorationControl + Clone + Send + Sync + 'static,
-        L: ExplorationControl + Clone + Send + Sync + 'static,
-        A: ExplorationControl + Clone + Send + Sync + 'static,
+        C: ParameterControl + Clone + Send + Sync + 'static,
+        L: ParameterControl + Clone + Send + Sync + 'static,
+        A: ParameterControl + Clone + Send + Sync + 'static,
     {
         Box::new(learner)
     }

@@ -16,7 +16,7 @@
 //! | [`env`](mod@env) | [`Environment`](env::Environment): a tabular task (states and actions as indices); the crawling robot, the mountain cars and the state encoder that makes them tabular |
 //! | [`agent`] | [`QLambda`](agent::QLambda): action values and the sparse trace list, Algorithm 1 lines 14-31 |
 //! | [`policy`] | [`Policy`](policy::Policy): ε-Greedy, Softmax, Max-Boltzmann, VDBE-Softmax |
-//! | [`control`] | [`ExplorationControl`](control::ExplorationControl): fixed, REC-local, REC-global, on the policy-agnostic [`GaussianReinforce`](control::GaussianReinforce) |
+//! | [`control`] | [`ParameterControl`](control::ParameterControl): fixed, REC-local, REC-global, on the policy-agnostic [`GaussianReinforce`](control::GaussianReinforce) |
 //! | [`run`] | [`Learner`](run::Learner): one agent-environment loop, or one step at a time (`act`, `learn`); a control per learnable parameter (exploration, λ, α); the per-run generator |
 //! | [`experiment`] | cells of resolved settings, run in parallel, reproducibly |
 //! | [`stats`] | mean, standard error and 95% interval over runs |

@@ -14,7 +14,7 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::ParameterError;
 use crate::agent::{QLambda, QLambdaParams, Transition, ValueChanges, max_value_fast};
-use crate::control::{ExplorationControl, Fixed, StepFeedback};
+use crate::control::{Fixed, ParameterControl, StepFeedback};
 use crate::env::{Environment, Step};
 use crate::policy::{ParameterScale, Policy};
 
@@ -83,7 +83,7 @@ pub struct StepParameters {
 
 /// A part of a learner, or the environment it runs on, as errors name it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Part {
+pub enum Component {
     /// The environment.
     Environment,
     /// The Q(λ) agent.
@@ -98,15 +98,15 @@ pub enum Part {
     AlphaControl,
 }
 
-impl fmt::Display for Part {
+impl fmt::Display for Component {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
-            Part::Environment => "environment",
-            Part::Agent => "agent",
-            Part::Policy => "policy",
-            Part::ExplorationControl => "exploration control",
-            Part::LambdaControl => "λ control",
-            Part::AlphaControl => "α control",
+            Component::Environment => "environment",
+            Component::Agent => "agent",
+            Component::Policy => "policy",
+            Component::ExplorationControl => "exploration control",
+            Component::LambdaControl => "λ control",
+            Component::AlphaControl => "α control",
         })
     }
 }
@@ -119,11 +119,11 @@ impl fmt::Display for Part {
 /// use rec_lambda::agent::{QLambda, QLambdaParams};
 /// use rec_lambda::control::Fixed;
 /// use rec_lambda::policy::EpsilonGreedy;
-/// use rec_lambda::run::{Learner, LearnerError, Part};
+/// use rec_lambda::run::{Learner, LearnerError, Component};
 ///
 /// let agent = QLambda::new(25, 4, QLambdaParams::new(0.1, 0.95, 0.9)?)?;
 /// let err = Learner::new(agent, EpsilonGreedy::new(3), Fixed::new(0.1)).unwrap_err();
-/// assert_eq!(err, LearnerError::Actions { part: Part::Policy, found: 3, reference: Part::Agent, expected: 4 });
+/// assert_eq!(err, LearnerError::Actions { part: Component::Policy, found: 3, reference: Component::Agent, expected: 4 });
 /// assert_eq!(err.to_string(), "the policy is built for 3 actions but the agent has 4: build it for 4 actions");
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
@@ -139,11 +139,11 @@ pub enum LearnerError {
     )]
     Actions {
         /// The part at fault.
-        part: Part,
+        part: Component,
         /// Its number of actions.
         found: usize,
         /// What it was compared with.
-        reference: Part,
+        reference: Component,
         /// The number of actions there.
         expected: usize,
     },
@@ -154,11 +154,11 @@ pub enum LearnerError {
     )]
     States {
         /// The part at fault.
-        part: Part,
+        part: Component,
         /// Its number of states.
         found: usize,
         /// What it was compared with.
-        reference: Part,
+        reference: Component,
         /// The number of states there.
         expected: usize,
     },
@@ -178,7 +178,7 @@ pub enum LearnerError {
     #[error("the {part} gives values in [{low}, {high}], but allowed is {allowed}")]
     Values {
         /// The control at fault.
-        part: Part,
+        part: Component,
         /// The smallest value it can give.
         low: f64,
         /// The largest value it can give.
@@ -242,7 +242,7 @@ pub struct Learner<P, C, L = Fixed, A = Fixed> {
     in_progress: Option<(usize, StepParameters)>,
 }
 
-impl<P: Policy, C: ExplorationControl> Learner<P, C> {
+impl<P: Policy, C: ParameterControl> Learner<P, C> {
     /// Puts the parts together, with λ and α fixed at the agent's
     /// parameters. Refuses a policy or control built for other sizes than
     /// the agent, and a control on another scale than the policy's.
@@ -257,7 +257,7 @@ impl<P: Policy, C: ExplorationControl> Learner<P, C> {
             alpha_control: Fixed::new(alpha),
             in_progress: None,
         };
-        learner.check_parts(states, actions, Part::Agent)?;
+        learner.check_parts(states, actions, Component::Agent)?;
         Ok(learner)
     }
 
@@ -280,35 +280,35 @@ impl<P: Policy, C: ExplorationControl> Learner<P, C> {
             alpha_control: Fixed::new(params.alpha),
             in_progress: None,
         };
-        learner.check_parts(states, actions, Part::Environment)?;
+        learner.check_parts(states, actions, Component::Environment)?;
         Ok(learner)
     }
 }
 
-impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationControl> Learner<P, C, L, A> {
+impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> Learner<P, C, L, A> {
     /// The learner with `lambda_control` in its λ slot. Refuses a control
     /// for other states than the agent's, or one that can give a λ outside
     /// [0, 1].
-    pub fn with_lambda_control<L2: ExplorationControl>(
+    pub fn with_lambda_control<L2: ParameterControl>(
         self,
         lambda_control: L2,
     ) -> Result<Learner<P, C, L2, A>, LearnerError> {
         let Self { agent, policy, control, alpha_control, .. } = self;
         let learner = Learner { agent, policy, control, lambda_control, alpha_control, in_progress: None };
-        learner.check_parts(learner.agent.num_states(), learner.agent.num_actions(), Part::Agent)?;
+        learner.check_parts(learner.agent.num_states(), learner.agent.num_actions(), Component::Agent)?;
         Ok(learner)
     }
 
     /// The learner with `alpha_control` in its α slot. Refuses a control
     /// for other states than the agent's, or one that can give an α outside
     /// (0, 1].
-    pub fn with_alpha_control<A2: ExplorationControl>(
+    pub fn with_alpha_control<A2: ParameterControl>(
         self,
         alpha_control: A2,
     ) -> Result<Learner<P, C, L, A2>, LearnerError> {
         let Self { agent, policy, control, lambda_control, .. } = self;
         let learner = Learner { agent, policy, control, lambda_control, alpha_control, in_progress: None };
-        learner.check_parts(learner.agent.num_states(), learner.agent.num_actions(), Part::Agent)?;
+        learner.check_parts(learner.agent.num_states(), learner.agent.num_actions(), Component::Agent)?;
         Ok(learner)
     }
 
@@ -317,10 +317,10 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     /// loops call it first.
     pub fn check_env<E: Environment>(&self, env: &E) -> Result<(), LearnerError> {
         let (states, actions) = (env.num_states(), env.num_actions());
-        let reference = Part::Environment;
+        let reference = Component::Environment;
         if self.agent.num_actions() != actions {
             return Err(LearnerError::Actions {
-                part: Part::Agent,
+                part: Component::Agent,
                 found: self.agent.num_actions(),
                 reference,
                 expected: actions,
@@ -328,7 +328,7 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         }
         if self.agent.num_states() != states {
             let found = self.agent.num_states();
-            return Err(LearnerError::States { part: Part::Agent, found, reference, expected: states });
+            return Err(LearnerError::States { part: Component::Agent, found, reference, expected: states });
         }
         self.check_parts(states, actions, reference)
     }
@@ -338,10 +338,10 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     /// policy's, and the values the λ and α controls can give. (Which values
     /// of the exploration parameter a policy allows is checked with the
     /// policy: [`CellSpec::validated`](crate::experiment::CellSpec::validated).)
-    fn check_parts(&self, states: usize, actions: usize, reference: Part) -> Result<(), LearnerError> {
+    fn check_parts(&self, states: usize, actions: usize, reference: Component) -> Result<(), LearnerError> {
         if self.policy.num_actions() != actions {
             let found = self.policy.num_actions();
-            return Err(LearnerError::Actions { part: Part::Policy, found, reference, expected: actions });
+            return Err(LearnerError::Actions { part: Component::Policy, found, reference, expected: actions });
         }
         self.check_tables(states, reference)?;
         let policy = self.policy.scale();
@@ -350,14 +350,16 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
         {
             return Err(LearnerError::Scale { control, policy });
         }
-        check_values(Part::LambdaControl, self.lambda_control.value_range(), "0 ≤ λ ≤ 1", |low, high| {
+        check_values(Component::LambdaControl, self.lambda_control.value_range(), "0 ≤ λ ≤ 1", |low, high| {
             low >= 0.0 && high <= 1.0 && low <= high
         })?;
         let alpha = self.alpha_control.value_range();
-        check_values(Part::AlphaControl, alpha, "0 < α ≤ 1", |low, high| low > 0.0 && high <= 1.0 && low <= high)?;
+        check_values(Component::AlphaControl, alpha, "0 < α ≤ 1", |low, high| {
+            low > 0.0 && high <= 1.0 && low <= high
+        })?;
         // The step loop credits every traced pair with a CONSTANT α slot's
-        // one value (`ExplorationControl::CONSTANT`).
-        check_values(Part::AlphaControl, alpha, "one value, as the control is CONSTANT", |low, high| {
+        // one value (`ParameterControl::CONSTANT`).
+        check_values(Component::AlphaControl, alpha, "one value, as the control is CONSTANT", |low, high| {
             !A::CONSTANT || low == high
         })
     }
@@ -365,13 +367,13 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     /// Checks every part with a table per state (the policy and the
     /// controls) against `states` of `reference`. The step loop reads the
     /// controls' tables unchecked
-    /// ([`ExplorationControl::parameter_unchecked`]) once this has passed.
-    fn check_tables(&self, states: usize, reference: Part) -> Result<(), LearnerError> {
+    /// ([`ParameterControl::parameter_unchecked`]) once this has passed.
+    fn check_tables(&self, states: usize, reference: Component) -> Result<(), LearnerError> {
         let tables = [
-            (Part::Policy, self.policy.num_states()),
-            (Part::ExplorationControl, self.control.num_states()),
-            (Part::LambdaControl, self.lambda_control.num_states()),
-            (Part::AlphaControl, self.alpha_control.num_states()),
+            (Component::Policy, self.policy.num_states()),
+            (Component::ExplorationControl, self.control.num_states()),
+            (Component::LambdaControl, self.lambda_control.num_states()),
+            (Component::AlphaControl, self.alpha_control.num_states()),
         ];
         for (part, found) in tables {
             if let Some(found) = found
@@ -387,7 +389,7 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
     /// and `learn`: the parts are public fields, and one built for other
     /// states may have been put there since the learner was built.
     fn check_tables_against_agent(&self) {
-        if let Err(error) = self.check_tables(self.agent.num_states(), Part::Agent) {
+        if let Err(error) = self.check_tables(self.agent.num_states(), Component::Agent) {
             panic!("{error}");
         }
     }
@@ -703,7 +705,7 @@ impl<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationCont
 
 /// Checks that the values `[low, high]` a control can give are allowed.
 fn check_values(
-    part: Part,
+    part: Component,
     (low, high): (f64, f64),
     allowed: &'static str,
     allows: impl Fn(f64, f64) -> bool,

@@ -4,7 +4,7 @@
 
 use rand::Rng;
 use rec_lambda::agent::{QLambda, QLambdaParams};
-use rec_lambda::control::{ExplorationControl, Fixed, RecGlobal, RecLocal, RecParams};
+use rec_lambda::control::{Fixed, ParameterControl, RecGlobal, RecLocal, RecParams};
 use rec_lambda::env::{Environment, MOUNTAIN_CAR_BINS, Step, TwoGoalSettings};
 use rec_lambda::experiment::{
     CellSpec, CellStats, ControlSpec, EnvironmentSpec, Horizon, MAX_REWARD_SCALE, MetaSpec, NumericalError, PolicyKind,
@@ -322,7 +322,7 @@ impl Environment for Poisoned {
 }
 
 /// Runs `steps` steps on the poisoned ring, then checks the learner.
-fn poisoned_run<P: Policy, C: ExplorationControl>(
+fn poisoned_run<P: Policy, C: ParameterControl>(
     policy: P,
     control: C,
     poison: f64,

@@ -15,7 +15,7 @@ use proptest::prelude::*;
 use rand::Rng;
 use rec_lambda::ParameterError;
 use rec_lambda::agent::{QLambda, QLambdaParams, Transition};
-use rec_lambda::control::{ExplorationControl, Fixed, RecGlobal, RecLocal, RecParams};
+use rec_lambda::control::{Fixed, ParameterControl, RecGlobal, RecLocal, RecParams};
 use rec_lambda::env::{
     CrawlingRobot, Environment, FixedActions, MOUNTAIN_CAR_BINS, MountainCar, Step, Tabular, TwoGoalMountainCar,
 };
@@ -23,7 +23,7 @@ use rec_lambda::experiment::PolicyKind;
 use rec_lambda::policy::{
     EpsilonGreedy, LinearScale, LogScale, MaxBoltzmann, ParameterScale, Policy, Scale, Softmax, VdbeSoftmax,
 };
-use rec_lambda::run::{Learner, LearnerError, Part, RunRng, StepParameters, run_rng};
+use rec_lambda::run::{Component, Learner, LearnerError, RunRng, StepParameters, run_rng};
 
 fn tr(state: usize, action: usize, reward: f64, next_state: usize, terminal: bool) -> Transition {
     Transition { state, action, reward, next_state, terminal }
@@ -43,7 +43,7 @@ fn log_rec(states: usize) -> RecLocal {
 
 /// What a binding writes to drive a learner from outside: reset, begin the
 /// episode, then act, the environment's step, learn. Returns the rewards.
-fn drive<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationControl, E: Environment>(
+fn drive<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl, E: Environment>(
     learner: &mut Learner<P, C, L, A>,
     env: &mut E,
     steps: u64,
@@ -65,7 +65,7 @@ fn drive<P: Policy, C: ExplorationControl, L: ExplorationControl, A: Exploration
 /// Asserts two learners are in the same state, bit for bit: the Q tables by
 /// their bits, everything else (traces, ε(s), μ, σ, ρ̄) by its `Debug` form,
 /// which prints every f64 so that it reads back to the same bits.
-fn assert_same<P: Policy + std::fmt::Debug, C: ExplorationControl + std::fmt::Debug>(
+fn assert_same<P: Policy + std::fmt::Debug, C: ParameterControl + std::fmt::Debug>(
     a: &Learner<P, C>,
     b: &Learner<P, C>,
 ) {
@@ -253,7 +253,7 @@ impl<T> Logged<T> {
     }
 }
 
-impl<T: ExplorationControl> ExplorationControl for Logged<T> {
+impl<T: ParameterControl> ParameterControl for Logged<T> {
     fn begin_episode<R: Rng + ?Sized>(&mut self, rng: &mut R) {
         self.log.borrow_mut().push(self.name);
         self.inner.begin_episode(rng);
@@ -438,14 +438,25 @@ fn robot_agent(states: usize) -> QLambda {
 #[test]
 fn learner_new_names_the_part_that_does_not_fit_the_agent() {
     let err = Learner::new(robot_agent(25), EpsilonGreedy::new(3), Fixed::new(0.1)).unwrap_err();
-    assert_eq!(err, LearnerError::Actions { part: Part::Policy, found: 3, reference: Part::Agent, expected: 4 });
+    assert_eq!(
+        err,
+        LearnerError::Actions { part: Component::Policy, found: 3, reference: Component::Agent, expected: 4 }
+    );
 
     let err = Learner::new(robot_agent(25), VdbeSoftmax::new(10, 4, 1.0).unwrap(), Fixed::new(1.0)).unwrap_err();
-    assert_eq!(err, LearnerError::States { part: Part::Policy, found: 10, reference: Part::Agent, expected: 25 });
+    assert_eq!(
+        err,
+        LearnerError::States { part: Component::Policy, found: 10, reference: Component::Agent, expected: 25 }
+    );
     assert_eq!(err.to_string(), "the policy is built for 10 states but the agent has 25: build it for 25 states");
 
     let err = Learner::new(robot_agent(25), Softmax::new(4), log_rec(10)).unwrap_err();
-    let want = LearnerError::States { part: Part::ExplorationControl, found: 10, reference: Part::Agent, expected: 25 };
+    let want = LearnerError::States {
+        part: Component::ExplorationControl,
+        found: 10,
+        reference: Component::Agent,
+        expected: 25,
+    };
     assert_eq!(err, want);
 
     // The case: REC-local on the linear scale for VDBE's log-scale φ.
@@ -472,10 +483,16 @@ fn learner_for_env_builds_the_agent_with_the_environments_sizes() {
     assert_eq!(learner.agent.params(), &robot_params());
 
     let err = Learner::for_env(&robot, robot_params(), Softmax::new(3), Fixed::new(1.0)).unwrap_err();
-    assert_eq!(err, LearnerError::Actions { part: Part::Policy, found: 3, reference: Part::Environment, expected: 4 });
+    assert_eq!(
+        err,
+        LearnerError::Actions { part: Component::Policy, found: 3, reference: Component::Environment, expected: 4 }
+    );
     assert_eq!(err.to_string(), "the policy is built for 3 actions but the environment has 4: build it for 4 actions");
     let err = Learner::for_env(&robot, robot_params(), VdbeSoftmax::new(24, 4, 1.0).unwrap(), Fixed::new(1.0));
-    assert!(matches!(err, Err(LearnerError::States { part: Part::Policy, found: 24, expected: 25, .. })), "{err:?}");
+    assert!(
+        matches!(err, Err(LearnerError::States { part: Component::Policy, found: 24, expected: 25, .. })),
+        "{err:?}"
+    );
 
     let bad = QLambdaParams { lambda: 1.5, ..robot_params() };
     let err = Learner::for_env(&robot, bad, EpsilonGreedy::new(4), Fixed::new(0.1)).unwrap_err();
@@ -488,17 +505,17 @@ fn learner_for_env_builds_the_agent_with_the_environments_sizes() {
 fn the_lambda_and_alpha_slots_refuse_values_out_of_range_and_other_sizes() {
     let learner = || Learner::new(robot_agent(25), EpsilonGreedy::new(4), Fixed::new(0.1)).unwrap();
     let err = learner().with_lambda_control(Fixed::new(1.5)).unwrap_err();
-    assert_eq!(err, LearnerError::Values { part: Part::LambdaControl, low: 1.5, high: 1.5, allowed: "0 ≤ λ ≤ 1" });
+    assert_eq!(err, LearnerError::Values { part: Component::LambdaControl, low: 1.5, high: 1.5, allowed: "0 ≤ λ ≤ 1" });
     assert_eq!(err.to_string(), "the λ control gives values in [1.5, 1.5], but allowed is 0 ≤ λ ≤ 1");
     let err = learner().with_alpha_control(Fixed::new(0.0)).unwrap_err();
-    assert_eq!(err, LearnerError::Values { part: Part::AlphaControl, low: 0.0, high: 0.0, allowed: "0 < α ≤ 1" });
+    assert_eq!(err, LearnerError::Values { part: Component::AlphaControl, low: 0.0, high: 0.0, allowed: "0 < α ≤ 1" });
     assert!(learner().with_alpha_control(Fixed::new(f64::NAN)).is_err());
     // REC-local with the default linear bounds gives λ ∈ [0, 1], but for 10 states.
     let rec = RecLocal::new(10, ParameterScale::Linear, RecParams::defaults(ParameterScale::Linear, 0.1));
     let err = learner().with_lambda_control(rec).unwrap_err();
     assert_eq!(
         err,
-        LearnerError::States { part: Part::LambdaControl, found: 10, reference: Part::Agent, expected: 25 }
+        LearnerError::States { part: Component::LambdaControl, found: 10, reference: Component::Agent, expected: 25 }
     );
     assert!(learner().with_lambda_control(Fixed::new(0.0)).unwrap().with_alpha_control(Fixed::new(1.0)).is_ok());
 }
@@ -507,7 +524,7 @@ fn the_lambda_and_alpha_slots_refuse_values_out_of_range_and_other_sizes() {
 #[derive(Debug, Clone)]
 struct NotConstant;
 
-impl ExplorationControl for NotConstant {
+impl ParameterControl for NotConstant {
     const CONSTANT: bool = true;
 
     fn parameter<R: Rng + ?Sized>(&mut self, _state: usize, rng: &mut R) -> f64 {
@@ -527,7 +544,7 @@ fn a_constant_alpha_slot_must_have_one_value() {
     let learner = || Learner::new(robot_agent(25), EpsilonGreedy::new(4), Fixed::new(0.1)).unwrap();
     let err = learner().with_alpha_control(NotConstant).unwrap_err();
     let allowed = "one value, as the control is CONSTANT";
-    assert_eq!(err, LearnerError::Values { part: Part::AlphaControl, low: 0.25, high: 0.5, allowed });
+    assert_eq!(err, LearnerError::Values { part: Component::AlphaControl, low: 0.25, high: 0.5, allowed });
     assert_eq!(err.to_string(), format!("the α control gives values in [0.25, 0.5], but allowed is {allowed}"));
     assert!(learner().with_lambda_control(NotConstant).is_ok());
     assert!(learner().with_alpha_control(Fixed::new(0.5)).is_ok());
@@ -543,21 +560,30 @@ fn running_on_an_environment_of_other_sizes_is_an_error_not_a_panic() {
     let mut rng = run_rng(1, 0, 0);
     let untouched = rng.clone();
     let err = learner.run_continuing(&mut robot, 100, &mut rng, |_, _| {}).unwrap_err();
-    assert_eq!(err, LearnerError::States { part: Part::Agent, found: 10, reference: Part::Environment, expected: 25 });
+    assert_eq!(
+        err,
+        LearnerError::States { part: Component::Agent, found: 10, reference: Component::Environment, expected: 25 }
+    );
     assert_eq!(err.to_string(), "the agent is built for 10 states but the environment has 25: build it for 25 states");
     assert_eq!(rng, untouched, "nothing drawn");
 
     // Chain: 4 states, 1 action.
     let mut learner = Learner::new(robot_agent(4), EpsilonGreedy::new(4), Fixed::new(0.1)).unwrap();
     let err = learner.run_episode(&mut Chain::new(1), 10, &mut rng).unwrap_err();
-    assert_eq!(err, LearnerError::Actions { part: Part::Agent, found: 4, reference: Part::Environment, expected: 1 });
+    assert_eq!(
+        err,
+        LearnerError::Actions { part: Component::Agent, found: 4, reference: Component::Environment, expected: 1 }
+    );
     assert_eq!(learner.check_env(&Chain::new(4)), Ok(()));
 
     // A policy swapped in through the public field is caught too.
     let mut learner = Learner::for_env(&robot, robot_params(), EpsilonGreedy::new(4), Fixed::new(0.1)).unwrap();
     learner.policy = EpsilonGreedy::new(5);
     let err = learner.run_continuing(&mut robot, 1, &mut rng, |_, _| {}).unwrap_err();
-    assert_eq!(err, LearnerError::Actions { part: Part::Policy, found: 5, reference: Part::Environment, expected: 4 });
+    assert_eq!(
+        err,
+        LearnerError::Actions { part: Component::Policy, found: 5, reference: Component::Environment, expected: 4 }
+    );
 }
 
 #[test]
@@ -748,7 +774,7 @@ fn a_target_from_outside_the_table_panics() {
 fn driven_equals_looped<P, C>(learner: Learner<P, C>, seed: u64, steps: u64) -> Result<(), TestCaseError>
 where
     P: Policy + Clone + std::fmt::Debug,
-    C: ExplorationControl + Clone + std::fmt::Debug,
+    C: ParameterControl + Clone + std::fmt::Debug,
 {
     let mut robot = CrawlingRobot::new(1.0);
     let (mut driven, mut looped) = (learner.clone(), learner);
@@ -825,11 +851,7 @@ fn rand_is_re_exported() {
 // ---------------------------------------------------------------------------
 
 /// The Q table, the return and the length of the first `episodes` episodes.
-fn episodes_of<E: Environment, C: ExplorationControl>(
-    env: &mut E,
-    control: C,
-    episodes: usize,
-) -> (Vec<f64>, Vec<f64>) {
+fn episodes_of<E: Environment, C: ParameterControl>(env: &mut E, control: C, episodes: usize) -> (Vec<f64>, Vec<f64>) {
     let params = QLambdaParams::new(0.5, 1.0, 0.9).unwrap();
     let mut learner = Learner::for_env(env, params, EpsilonGreedy::new(env.num_actions()), control).unwrap();
     let mut rng = run_rng(3, 7, 0);

@@ -10,7 +10,7 @@ use std::num::NonZeroU64;
 use proptest::prelude::*;
 use rec_lambda::agent::{QLambda, QLambdaParams, Transition};
 use rec_lambda::control::{
-    Advantage, ExplorationControl, Fixed, GaussianReinforce, RecBounds, RecGlobal, RecLocal, RecParams, RecSegment,
+    Advantage, Fixed, GaussianReinforce, ParameterControl, RecBounds, RecGlobal, RecLocal, RecParams, RecSegment,
     SlotControl, StepFeedback,
 };
 use rec_lambda::env::{CrawlingRobot, Environment, Step};

@@ -6,7 +6,7 @@ use chain::Chain;
 use proptest::prelude::*;
 use rec_lambda::agent::{QLambda, QLambdaParams};
 use rec_lambda::control::{
-    ExplorationControl, GaussianReinforce, RecBounds, RecGlobal, RecLocal, RecParams, SlotControl, StepFeedback,
+    GaussianReinforce, ParameterControl, RecBounds, RecGlobal, RecLocal, RecParams, SlotControl, StepFeedback,
 };
 use rec_lambda::env::{Environment, Step};
 use rec_lambda::policy::{EpsilonGreedy, ParameterScale, Policy};
@@ -133,7 +133,7 @@ fn defaults_follow_spec_table() {
 }
 
 // ---------------------------------------------------------------------------
-// REC-local, through the ExplorationControl trait
+// REC-local, through the ParameterControl trait
 // ---------------------------------------------------------------------------
 
 /// Per state: parameter(s) draws θ from N(μ(s), σ(s)); observe_step(s, ρ)

@@ -13,7 +13,7 @@
 //! learner for one bounded Gaussian, which knows nothing of policies: it
 //! learns any scalar from any performance signal.
 //!
-//! The same [`ExplorationControl`] trait sets the learner's other parameter
+//! The same [`ParameterControl`] trait sets the learner's other parameter
 //! slots, λ and α ([`Learner`](crate::run::Learner)). [`SlotControl`] is any
 //! of the four chosen at run time, for those slots.
 
@@ -46,13 +46,13 @@ use crate::policy::ParameterScale;
 /// lets a [`Learner`](crate::run::Learner) refuse one that does not fit.
 ///
 /// ```
-/// use rec_lambda::control::{ExplorationControl, Fixed};
+/// use rec_lambda::control::{ParameterControl, Fixed};
 /// let mut rng = rec_lambda::run::run_rng(1, 0, 0);
 /// let mut control = Fixed::new(0.1);
 /// assert_eq!(control.parameter(3, &mut rng), 0.1);
 /// assert_eq!((control.scale(), control.num_states(), control.value_range()), (None, None, (0.1, 0.1)));
 /// ```
-pub trait ExplorationControl {
+pub trait ParameterControl {
     /// Whether every [`parameter`](Self::parameter) is the one value the
     /// control was built with ([`Fixed`]). The learner's step loop then
     /// knows that a fixed α slot listed every traced pair with that α, and
@@ -157,7 +157,7 @@ pub trait ExplorationControl {
 }
 
 /// What one step gives the controls that learn from steps
-/// ([`ExplorationControl::observe_step`]).
+/// ([`ParameterControl::observe_step`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepFeedback {
     /// The reward r.
@@ -242,7 +242,7 @@ impl Fixed {
     }
 }
 
-impl ExplorationControl for Fixed {
+impl ParameterControl for Fixed {
     const CONSTANT: bool = true;
 
     fn parameter<R: Rng + ?Sized>(&mut self, _state: usize, _rng: &mut R) -> f64 {

@@ -5,7 +5,7 @@ use std::num::NonZeroU64;
 
 use rand::Rng;
 
-use super::{ExplorationControl, GaussianReinforce, RecBounds, RecParams, Rho, StepFeedback};
+use super::{GaussianReinforce, ParameterControl, RecBounds, RecParams, Rho, StepFeedback};
 use crate::policy::{ParameterScale, Scale};
 
 /// Local REC (Eq. 8-12, A1:5-6 and A1:33-36): a Gaussian per state.
@@ -15,7 +15,7 @@ use crate::policy::{ParameterScale, Scale};
 /// without γ, [`Rho::Undiscounted`]).
 ///
 /// ```
-/// use rec_lambda::control::{ExplorationControl, RecLocal, RecParams, StepFeedback};
+/// use rec_lambda::control::{ParameterControl, RecLocal, RecParams, StepFeedback};
 /// use rec_lambda::policy::ParameterScale;
 /// let mut rng = rec_lambda::run::run_rng(1, 0, 0);
 /// let params = RecParams::defaults(ParameterScale::Linear, 0.1);
@@ -73,7 +73,7 @@ impl<S: Scale> RecLocal<S> {
     }
 }
 
-impl<S: Scale> ExplorationControl for RecLocal<S> {
+impl<S: Scale> ParameterControl for RecLocal<S> {
     #[inline(always)]
     fn parameter<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> f64 {
         self.check_state(state);
@@ -164,7 +164,7 @@ impl<S: Scale> HeldGaussian<S> {
     }
 }
 
-/// The [`ExplorationControl`] methods that only read the [`HeldGaussian`]
+/// The [`ParameterControl`] methods that only read the [`HeldGaussian`]
 /// in field `held`: REC-global's and REC-segment's (their `global_mean` is
 /// the trait's, from `gaussian`).
 macro_rules! held_gaussian_methods {
@@ -192,7 +192,7 @@ macro_rules! held_gaussian_methods {
 /// it, and reinforced with the episode's undiscounted return.
 ///
 /// ```
-/// use rec_lambda::control::{ExplorationControl, RecGlobal, RecParams};
+/// use rec_lambda::control::{ParameterControl, RecGlobal, RecParams};
 /// use rec_lambda::policy::ParameterScale;
 /// let mut rng = rec_lambda::run::run_rng(1, 0, 0);
 /// let mut rec = RecGlobal::new(ParameterScale::Log, RecParams::defaults(ParameterScale::Log, 0.5));
@@ -224,7 +224,7 @@ impl<S: Scale> RecGlobal<S> {
     }
 }
 
-impl<S: Scale> ExplorationControl for RecGlobal<S> {
+impl<S: Scale> ParameterControl for RecGlobal<S> {
     fn begin_episode<R: Rng + ?Sized>(&mut self, rng: &mut R) {
         self.held.draw(rng);
     }
@@ -250,7 +250,7 @@ impl<S: Scale> ExplorationControl for RecGlobal<S> {
 ///
 /// ```
 /// use std::num::NonZeroU64;
-/// use rec_lambda::control::{ExplorationControl, RecParams, RecSegment, StepFeedback};
+/// use rec_lambda::control::{ParameterControl, RecParams, RecSegment, StepFeedback};
 /// use rec_lambda::policy::ParameterScale;
 /// let mut rng = rec_lambda::run::run_rng(1, 0, 0);
 /// let params = RecParams::defaults(ParameterScale::Linear, 0.1);
@@ -290,7 +290,7 @@ impl<S: Scale> RecSegment<S> {
     }
 }
 
-impl<S: Scale> ExplorationControl for RecSegment<S> {
+impl<S: Scale> ParameterControl for RecSegment<S> {
     fn parameter<R: Rng + ?Sized>(&mut self, _state: usize, rng: &mut R) -> f64 {
         if self.left == 0 {
             self.held.draw(rng);

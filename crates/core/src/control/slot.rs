@@ -2,7 +2,7 @@
 
 use rand::Rng;
 
-use super::{ExplorationControl, Fixed, GaussianReinforce, RecGlobal, RecLocal, RecSegment, StepFeedback};
+use super::{Fixed, GaussianReinforce, ParameterControl, RecGlobal, RecLocal, RecSegment, StepFeedback};
 use crate::policy::ParameterScale;
 
 /// Any of the four controls, chosen at run time: what the learner's λ and α
@@ -17,7 +17,7 @@ use crate::policy::ParameterScale;
 /// which keeps the other slot's results those of a fixed slot bit for bit.
 ///
 /// ```
-/// use rec_lambda::control::{ExplorationControl, Fixed, SlotControl};
+/// use rec_lambda::control::{ParameterControl, Fixed, SlotControl};
 /// let mut rng = rec_lambda::run::run_rng(1, 0, 0);
 /// let mut lambda = SlotControl::Fixed(Fixed::new(0.9));
 /// assert_eq!(lambda.parameter(0, &mut rng), 0.9);
@@ -46,7 +46,7 @@ macro_rules! each {
     };
 }
 
-impl ExplorationControl for SlotControl {
+impl ParameterControl for SlotControl {
     #[inline]
     fn begin_episode<R: Rng + ?Sized>(&mut self, rng: &mut R) {
         each!(self, c => c.begin_episode(rng))

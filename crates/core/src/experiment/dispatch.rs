@@ -13,7 +13,7 @@ use super::environments::{CustomEntry, CustomEnvironment, CustomSpec, Environmen
 use super::meta::{MetaSlot, MetaSpec};
 use super::{CellSpec, CellStats, ControlSpec, EnvironmentSpec, Job, NumericalError, PolicyKind, PolicySpec};
 use crate::agent::{QLambda, QLambdaParams};
-use crate::control::{ExplorationControl, Fixed, RecGlobal, RecLocal, RecSegment, SlotControl};
+use crate::control::{Fixed, ParameterControl, RecGlobal, RecLocal, RecSegment, SlotControl};
 use crate::policy::{EpsilonGreedy, MaxBoltzmann, Policy, Scale, Softmax, VdbeSoftmax};
 use crate::run::{Learner, LearnerError};
 use crate::settings::{Lookup, Setting, SettingError, Values};
@@ -52,9 +52,9 @@ pub trait LearnerVisitor {
     fn visit<P, C, L, A>(self, learner: Learner<P, C, L, A>) -> Self::Output
     where
         P: Policy + Clone + Send + Sync + 'static,
-        C: ExplorationControl + Clone + Send + Sync + 'static,
-        L: ExplorationControl + Clone + Send + Sync + 'static,
-        A: ExplorationControl + Clone + Send + Sync + 'static;
+        C: ParameterControl + Clone + Send + Sync + 'static,
+        L: ParameterControl + Clone + Send + Sync + 'static,
+        A: ParameterControl + Clone + Send + Sync + 'static;
 }
 
 /// Builds the learner `spec` describes for a task of `num_states` ×
@@ -63,7 +63,7 @@ pub trait LearnerVisitor {
 ///
 /// ```
 /// use rec_lambda::agent::QLambdaParams;
-/// use rec_lambda::control::ExplorationControl;
+/// use rec_lambda::control::ParameterControl;
 /// use rec_lambda::env::{CrawlingRobot, Environment};
 /// use rec_lambda::experiment::{ControlSpec, LearnerSpec, LearnerVisitor, MetaSpec, PolicyKind, PolicySpec, with_learner};
 /// use rec_lambda::policy::Policy;
@@ -76,9 +76,9 @@ pub trait LearnerVisitor {
 ///     fn visit<P, C, L, A>(self, mut learner: Learner<P, C, L, A>) -> f64
 ///     where
 ///         P: Policy + Clone + Send + Sync + 'static,
-///         C: ExplorationControl + Clone + Send + Sync + 'static,
-///         L: ExplorationControl + Clone + Send + Sync + 'static,
-///         A: ExplorationControl + Clone + Send + Sync + 'static,
+///         C: ParameterControl + Clone + Send + Sync + 'static,
+///         L: ParameterControl + Clone + Send + Sync + 'static,
+///         A: ParameterControl + Clone + Send + Sync + 'static,
 ///     {
 ///         let (mut robot, mut rng, mut total) = (CrawlingRobot::new(1.0), run_rng(1, 0, 0), 0.0);
 ///         learner.run_continuing(&mut robot, 5000, &mut rng, |_, r| total += r);
@@ -160,7 +160,7 @@ fn with_slots<P, C, V>(
 ) -> Result<V::Output, LearnerError>
 where
     P: Policy + Clone + Send + Sync + 'static,
-    C: ExplorationControl + Clone + Send + Sync + 'static,
+    C: ParameterControl + Clone + Send + Sync + 'static,
     V: LearnerVisitor,
 {
     if spec.meta.is_fixed() {

@@ -12,7 +12,7 @@ use super::controls::{ControlKind, ControlSpec, REC_SETTINGS};
 use crate::control::{RecBounds, RecParams};
 use crate::error::ParameterError;
 use crate::policy::ParameterScale;
-use crate::run::Part;
+use crate::run::Component;
 use crate::settings::{Lookup, Setting, SettingError, SettingType, choice};
 
 /// The section of the learnable parameters' settings: `meta.lambda.*`,
@@ -95,7 +95,7 @@ pub struct MetaDecl {
     /// Whether 0 is allowed (λ = 0 is; α = 0 is not).
     pub allows_zero: bool,
     /// The learner's slot, as errors name it.
-    pub part: Part,
+    pub part: Component,
 }
 
 const LAMBDA: MetaDecl = MetaDecl {
@@ -105,7 +105,7 @@ const LAMBDA: MetaDecl = MetaDecl {
     default_scale: ParameterScale::Linear,
     allowed: "0 ≤ λ ≤ 1",
     allows_zero: true,
-    part: Part::LambdaControl,
+    part: Component::LambdaControl,
 };
 const ALPHA: MetaDecl = MetaDecl {
     name: "alpha",
@@ -114,7 +114,7 @@ const ALPHA: MetaDecl = MetaDecl {
     default_scale: ParameterScale::Log,
     allowed: "0 < α ≤ 1",
     allows_zero: false,
-    part: Part::AlphaControl,
+    part: Component::AlphaControl,
 };
 
 /// A learnable parameter of Q(λ) besides the exploration parameter.

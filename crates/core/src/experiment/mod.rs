@@ -39,7 +39,7 @@ use std::ops::Range;
 use rayon::prelude::*;
 
 use crate::agent::QLambda;
-use crate::control::ExplorationControl;
+use crate::control::ParameterControl;
 use crate::env::Environment;
 use crate::policy::Policy;
 use crate::run::{Learner, run_rng};
@@ -235,7 +235,7 @@ fn describe_runs(runs: &Range<u64>) -> String {
 /// assert_eq!(check_learner(&learner, 3), Ok(()));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn check_learner<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationControl>(
+pub fn check_learner<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl>(
     learner: &Learner<P, C, L, A>,
     run: u64,
 ) -> Result<(), NumericalError> {
@@ -319,9 +319,9 @@ impl Job<'_> {
     where
         E: Environment + Clone,
         P: Policy + Clone,
-        C: ExplorationControl + Clone,
-        L: ExplorationControl + Clone,
-        A: ExplorationControl + Clone,
+        C: ParameterControl + Clone,
+        L: ParameterControl + Clone,
+        A: ParameterControl + Clone,
     {
         let cell = self.cell;
         let names = self.names;
@@ -388,9 +388,9 @@ impl<E: Environment + Clone> LearnerVisitor for Simulate<'_, E> {
     fn visit<P, C, L, A>(self, learner: Learner<P, C, L, A>) -> Self::Output
     where
         P: Policy + Clone + Send + Sync + 'static,
-        C: ExplorationControl + Clone + Send + Sync + 'static,
-        L: ExplorationControl + Clone + Send + Sync + 'static,
-        A: ExplorationControl + Clone + Send + Sync + 'static,
+        C: ParameterControl + Clone + Send + Sync + 'static,
+        L: ParameterControl + Clone + Send + Sync + 'static,
+        A: ParameterControl + Clone + Send + Sync + 'static,
     {
         self.job.simulate(self.env, learner)
     }
@@ -398,7 +398,7 @@ impl<E: Environment + Clone> LearnerVisitor for Simulate<'_, E> {
 
 /// Adds the end-of-run per-state values of `learner` (see [`StateMetric`]):
 /// those the cell's metrics have.
-fn record_states<P: Policy, C: ExplorationControl, L: ExplorationControl, A: ExplorationControl>(
+fn record_states<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl>(
     learner: &Learner<P, C, L, A>,
     stats: &mut CellStats,
 ) {
@@ -420,7 +420,7 @@ fn record_states<P: Policy, C: ExplorationControl, L: ExplorationControl, A: Exp
 /// Adds the slots' global means μ at the end of a curve bin, for an
 /// extended cell ([`SlotMean`]); a slot without one (fixed, REC-local) adds
 /// nothing.
-fn record_slot_means<P, C: ExplorationControl, L: ExplorationControl, A: ExplorationControl>(
+fn record_slot_means<P, C: ParameterControl, L: ParameterControl, A: ParameterControl>(
     learner: &Learner<P, C, L, A>,
     names: &MetricNames,
     bin: &mut [RunningStats],

@@ -145,7 +145,7 @@ impl Scale for LogScale {
 /// An action-selection policy.
 ///
 /// `parameter` is the value of the policy's exploration parameter for this
-/// step, as an [`ExplorationControl`](crate::control::ExplorationControl)
+/// step, as an [`ParameterControl`](crate::control::ParameterControl)
 /// chose it. Implementations draw all their randomness from `rng`.
 ///
 /// ```
@@ -189,7 +189,7 @@ pub trait Policy {
     /// # Safety
     ///
     /// If `num_states()` is `Some(n)`, `state < n`, as for
-    /// [`ExplorationControl::parameter_unchecked`](crate::control::ExplorationControl::parameter_unchecked).
+    /// [`ParameterControl::parameter_unchecked`](crate::control::ParameterControl::parameter_unchecked).
     #[inline(always)]
     unsafe fn select_unchecked<R: Rng + ?Sized>(
         &mut self,

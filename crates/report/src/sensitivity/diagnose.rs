@@ -10,7 +10,7 @@
 //! (up to the order of the sums).
 
 use rec_lambda::agent::Transition;
-use rec_lambda::control::ExplorationControl;
+use rec_lambda::control::ParameterControl;
 use rec_lambda::env::Environment;
 use rec_lambda::experiment::{CellSpec, EnvironmentVisitor, Horizon, LearnerVisitor, PolicyKind, with_learner};
 use rec_lambda::policy::{ParameterScale, Policy};
@@ -137,9 +137,9 @@ impl<E: Environment + Clone> LearnerVisitor for OnLearner<'_, E> {
     fn visit<P, C, L, A>(self, learner: Learner<P, C, L, A>) -> Tallies
     where
         P: Policy + Clone + Send + Sync + 'static,
-        C: ExplorationControl + Clone + Send + Sync + 'static,
-        L: ExplorationControl + Clone + Send + Sync + 'static,
-        A: ExplorationControl + Clone + Send + Sync + 'static,
+        C: ParameterControl + Clone + Send + Sync + 'static,
+        L: ParameterControl + Clone + Send + Sync + 'static,
+        A: ParameterControl + Clone + Send + Sync + 'static,
     {
         let Replay { cell, seed, key, runs, steps } = self.replay;
         let log = cell.policy.kind.scale() == ParameterScale::Log;
