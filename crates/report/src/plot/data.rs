@@ -1,23 +1,44 @@
 //! A line figure's data: the table's rows filtered, grouped into panels and
 //! lines, with their bands.
 
-use rec_lambda_sweep::schema::{self, BIN, RUNS};
+use rec_lambda_sweep::schema::{self, BIN, CI95_HIGH, CI95_LOW, MEAN, RUNS, sem_column};
 
+use super::axes::padded;
+use super::error::PlotError;
 use super::figure::{Band, LineFigure, Runs};
-use super::{PlotError, padded};
 use crate::results::ResultsTable;
 
-impl LineFigure {
-    /// Reads, filters and groups the rows into lines.
-    pub(super) fn prepare(&self, table: &ResultsTable) -> Result<Prepared, PlotError> {
+/// The band `band` resolves to for plotting `y` from `table`:
+/// [`Band::Auto`] chooses by the table's columns.
+fn resolve(band: &Band, table: &ResultsTable, y: &str) -> Band {
+    if *band != Band::Auto {
+        return band.clone();
+    }
+    if y == MEAN && table.has_column(CI95_LOW) && table.has_column(CI95_HIGH) {
+        return Band::ci95();
+    }
+    let sem = sem_column(y);
+    if !table.has_column(&sem) {
+        return Band::None;
+    }
+    let runs = if table.has_column(RUNS) { Runs::Column(RUNS.into()) } else { Runs::Large };
+    Band::Sem { sem, runs }
+}
+
+impl Prepared {
+    /// Reads, filters and groups the rows of `table` into `figure`'s panels
+    /// and lines.
+    pub(super) fn of(figure: &LineFigure, table: &ResultsTable) -> Result<Prepared, PlotError> {
         let mut rows = table.clone();
-        for (column, value) in &self.filters {
+        for (column, value) in &figure.filters {
             rows = rows.filter(column, value)?;
         }
         // Check every named column before looking for rows, so that a wrong
         // name is reported as such even when the filters leave nothing.
-        let band = self.band.resolve(&rows, &self.y);
-        for column in [Some(&self.x), Some(&self.y), self.series.as_ref(), self.panels.as_ref()].into_iter().flatten() {
+        let band = resolve(&figure.band, &rows, &figure.y);
+        for column in
+            [Some(&figure.x), Some(&figure.y), figure.series.as_ref(), figure.panels.as_ref()].into_iter().flatten()
+        {
             rows.column_index(column)?;
         }
         match &band {
@@ -34,31 +55,31 @@ impl LineFigure {
             Band::Auto | Band::None => {}
         }
         if rows.is_empty() {
-            return Err(PlotError::NoRows { path: table.path().into(), filters: self.filters.clone() });
+            return Err(PlotError::NoRows { path: table.path().into(), filters: figure.filters.clone() });
         }
-        let panel_values = match &self.panels {
+        let panel_values = match &figure.panels {
             Some(column) => rows.distinct(column)?.into_iter().map(Some).collect(),
             None => vec![None],
         };
-        let series_values = match &self.series {
+        let series_values = match &figure.series {
             Some(column) => rows.distinct(column)?.into_iter().map(Some).collect(),
             None => vec![None],
         };
         let mut panels = Vec::new();
         for panel in &panel_values {
-            let in_panel = match (&self.panels, panel) {
+            let in_panel = match (&figure.panels, panel) {
                 (Some(column), Some(value)) => rows.filter(column, value)?,
                 _ => rows.clone(),
             };
             let mut lines = Vec::new();
             for series in &series_values {
-                let in_line = match (&self.series, series) {
+                let in_line = match (&figure.series, series) {
                     (Some(column), Some(value)) => in_panel.filter(column, value)?,
                     _ => in_panel.clone(),
                 };
-                lines.push(self.line(&in_line, &band)?);
+                lines.push(line(figure, &in_line, &band)?);
             }
-            let title = match (&self.panels, panel) {
+            let title = match (&figure.panels, panel) {
                 (Some(column), Some(value)) => label(column, value),
                 _ => String::new(),
             };
@@ -66,9 +87,9 @@ impl LineFigure {
         }
         // Numeric values name themselves (`ε = 0.01`); text values (`egreedy`)
         // get a heading (`policy:`).
-        let (legend, legend_title) = match &self.series {
+        let (legend, legend_title) = match &figure.series {
             Some(column) => {
-                let name = self.series_label.as_deref().unwrap_or_else(|| symbol(column));
+                let name = figure.series_label.as_deref().unwrap_or_else(|| symbol(column));
                 let values = series_values.iter().flatten();
                 let heading = values.clone().any(|value| !is_number(value)).then(|| name.to_string());
                 (values.map(|value| named(name, value)).collect(), heading)
@@ -77,40 +98,40 @@ impl LineFigure {
         };
         Ok(Prepared { panels, legend, legend_title })
     }
+}
 
-    /// The points of one line, sorted by x.
-    pub(super) fn line(&self, rows: &ResultsTable, band: &Band) -> Result<Vec<Point>, PlotError> {
-        let mut points = Vec::with_capacity(rows.len());
-        for row in 0..rows.len() {
-            let (x, y) = (rows.number(row, &self.x)?, rows.number(row, &self.y)?);
-            let (low, high) = match band {
-                Band::Columns { low, high } => (rows.number(row, low)?, rows.number(row, high)?),
-                Band::Sem { sem, runs } => {
-                    let n = match runs {
-                        Runs::Column(column) => t_975_of(rows.number(row, column)?),
-                        Runs::Count(n) => schema::t_975(*n),
-                        Runs::Large => 1.96,
-                    };
-                    let half = n * rows.number(row, sem)?;
-                    (y - half, y + half)
-                }
-                Band::Auto | Band::None => (f64::NAN, f64::NAN),
-            };
-            points.push(Point { row, x, y, low, high });
-        }
-        points.sort_by(|a, b| a.x.total_cmp(&b.x));
-        if let Some(pair) = points.windows(2).find(|w| w[0].x == w[1].x) {
-            let shared: Vec<usize> = points.iter().filter(|p| p.x == pair[0].x).map(|p| p.row).collect();
-            return Err(PlotError::Ambiguous {
-                path: rows.path().into(),
-                x: self.x.clone(),
-                value: rows.text(pair[0].row, &self.x)?.into(),
-                count: shared.len(),
-                varying: varying_settings(rows, &shared),
-            });
-        }
-        Ok(points)
+/// The points of one line of `figure` from `rows`, sorted by x.
+fn line(figure: &LineFigure, rows: &ResultsTable, band: &Band) -> Result<Vec<Point>, PlotError> {
+    let mut points = Vec::with_capacity(rows.len());
+    for row in 0..rows.len() {
+        let (x, y) = (rows.number(row, &figure.x)?, rows.number(row, &figure.y)?);
+        let (low, high) = match band {
+            Band::Columns { low, high } => (rows.number(row, low)?, rows.number(row, high)?),
+            Band::Sem { sem, runs } => {
+                let n = match runs {
+                    Runs::Column(column) => t_975_of(rows.number(row, column)?),
+                    Runs::Count(n) => schema::t_975(*n),
+                    Runs::Large => 1.96,
+                };
+                let half = n * rows.number(row, sem)?;
+                (y - half, y + half)
+            }
+            Band::Auto | Band::None => (f64::NAN, f64::NAN),
+        };
+        points.push(Point { row, x, y, low, high });
     }
+    points.sort_by(|a, b| a.x.total_cmp(&b.x));
+    if let Some(pair) = points.windows(2).find(|w| w[0].x == w[1].x) {
+        let shared: Vec<usize> = points.iter().filter(|p| p.x == pair[0].x).map(|p| p.row).collect();
+        return Err(PlotError::Ambiguous {
+            path: rows.path().into(),
+            x: figure.x.clone(),
+            value: rows.text(pair[0].row, &figure.x)?.into(),
+            count: shared.len(),
+            varying: varying_settings(rows, &shared),
+        });
+    }
+    Ok(points)
 }
 
 /// [`schema::t_975`] for a run count read from a table: NaN (no band) unless
@@ -207,7 +228,7 @@ mod tests {
     }
 
     fn legend(figure: &LineFigure, csv: &str) -> (Vec<String>, Option<String>) {
-        let prepared = figure.prepare(&ResultsTable::parse("summary.csv", csv).unwrap()).unwrap();
+        let prepared = Prepared::of(figure, &ResultsTable::parse("summary.csv", csv).unwrap()).unwrap();
         (prepared.legend, prepared.legend_title)
     }
 

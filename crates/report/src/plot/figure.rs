@@ -1,13 +1,14 @@
 //! What a line figure shows: [`LineFigure`], its [`Band`] and the [`Runs`]
 //! behind a band.
 
-use std::path::{Path, PathBuf};
+use rec_lambda_sweep::schema::{CI95_HIGH, CI95_LOW, sem_column};
 
-use rec_lambda_sweep::schema::{CI95_HIGH, CI95_LOW, MEAN, RUNS, sem_column};
+/// Width in pixels of one panel of a [`LineFigure`]'s PNG; a figure with `n`
+/// panels is `n × PANEL_WIDTH` wide.
+pub const PANEL_WIDTH: u32 = 800;
 
-use super::lines::Lines;
-use super::{FIGURE_HEIGHT, PANEL_WIDTH, PlotError, write_both};
-use crate::results::ResultsTable;
+/// Height in pixels of a [`LineFigure`]'s PNG, whatever its number of panels.
+pub const FIGURE_HEIGHT: u32 = 600;
 
 /// How many runs a standard error comes from, for the t quantile of a
 /// [`Band::Sem`].
@@ -70,22 +71,6 @@ impl Band {
     pub fn sem_of(metric: &str, runs: Runs) -> Self {
         Self::Sem { sem: sem_column(metric), runs }
     }
-
-    /// The band this resolves to for plotting `y` from `table`.
-    pub(super) fn resolve(&self, table: &ResultsTable, y: &str) -> Band {
-        if *self != Band::Auto {
-            return self.clone();
-        }
-        if y == MEAN && table.has_column(CI95_LOW) && table.has_column(CI95_HIGH) {
-            return Band::ci95();
-        }
-        let sem = sem_column(y);
-        if !table.has_column(&sem) {
-            return Band::None;
-        }
-        let runs = if table.has_column(RUNS) { Runs::Column(RUNS.into()) } else { Runs::Large };
-        Band::Sem { sem, runs }
-    }
 }
 
 /// A line figure: one line per value of the `series` column with a shaded
@@ -124,7 +109,7 @@ pub struct LineFigure {
     pub series_label: Option<String>,
     /// One panel per distinct value of this column (one panel if `None`).
     pub panels: Option<String>,
-    /// Only rows where each (column, value) matches (see [`ResultsTable::filter`]).
+    /// Only rows where each (column, value) matches (see [`ResultsTable::filter`](crate::results::ResultsTable::filter)).
     pub filters: Vec<(String, String)>,
     /// Figure title, above the panels.
     pub title: String,
@@ -220,44 +205,5 @@ impl LineFigure {
     /// `panels` does not fit in a `u32`.
     pub fn size(&self, panels: usize) -> Result<(u32, u32), std::num::TryFromIntError> {
         Ok((u32::try_from(panels.max(1))?.saturating_mul(PANEL_WIDTH), FIGURE_HEIGHT))
-    }
-
-    /// Draws the figure from `table` into `<out_stem>.png` and
-    /// `<out_stem>.svg` (creating the directory if needed) and returns those
-    /// two paths, PNG first.
-    ///
-    /// Lines are sorted by x; points whose y is not finite are left out, and
-    /// so is the band where its edges are not finite.
-    ///
-    /// # Errors
-    ///
-    /// A column (x, y, series, panels, a filter's or the band's) missing from
-    /// the table or a non-numeric x or y cell ([`PlotError::Results`], naming
-    /// the file and column); no rows left after the filters; two rows of one
-    /// line with the same x ([`PlotError::Ambiguous`], naming the columns that
-    /// tell them apart); a file that cannot be written.
-    ///
-    /// ```
-    /// use rec_lambda_report::plot::{LineFigure, PlotError};
-    /// use rec_lambda_report::results::ResultsTable;
-    ///
-    /// let summary = ResultsTable::parse(
-    ///     "summary.csv",
-    ///     "policy,lambda,runs,mean,sem,ci95_low,ci95_high\n\
-    ///      mbe,0,5,0.1,0.01,0.08,0.12\nmbe,0.5,5,0.2,0.01,0.18,0.22\nmbe,1,5,0.3,0.02,0.26,0.34\n",
-    /// )?;
-    /// let stem = std::env::temp_dir().join("rec-lambda-draw-doc");
-    /// let files = LineFigure::new("lambda", "mean").series("policy").draw(&summary, &stem)?;
-    /// assert!(std::fs::read_to_string(&files[1])?.contains("mbe"));
-    ///
-    /// let error = LineFigure::new("lambda", "right_goal_rate").draw(&summary, &stem).unwrap_err();
-    /// assert!(matches!(error, PlotError::Results(_)));
-    /// assert!(error.to_string().contains("right_goal_rate") && error.to_string().contains("summary.csv"));
-    /// # Ok::<(), Box<dyn std::error::Error>>(())
-    /// ```
-    pub fn draw(&self, table: &ResultsTable, out_stem: &Path) -> Result<Vec<PathBuf>, PlotError> {
-        let data = self.prepare(table)?;
-        let size = (u32::try_from(data.panels.len()).unwrap_or(u32::MAX).saturating_mul(PANEL_WIDTH), FIGURE_HEIGHT);
-        write_both(out_stem, size, &Lines(self, &data))
     }
 }

@@ -8,7 +8,12 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use rec_lambda_sweep::schema::{Notation, significant};
 
-use super::{DrawResult, FONT_FAMILY, HEATMAP_SIZE, PlotError, Render, padded, tidy, write_both};
+use super::axes::{padded, tidy};
+use super::error::PlotError;
+use super::output::{DrawResult, FONT_FAMILY, Render, write_both};
+
+/// Size in pixels (width, height) of a [`heatmap()`]'s PNG.
+pub const HEATMAP_SIZE: (u32, u32) = (760, 600);
 
 /// The labels of a [`heatmap()`].
 #[derive(Debug, Clone, PartialEq, Eq, Default)]

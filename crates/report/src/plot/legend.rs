@@ -6,7 +6,8 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::data::Prepared;
-use super::{BAND_OPACITY, DrawResult, PALETTE};
+use super::output::DrawResult;
+use super::palette::{BAND_OPACITY, colour};
 
 /// One legend entry: its text, where it starts (pixels from the legend's left
 /// edge) and the series whose colour its swatch shows (`None`: the legend
@@ -80,7 +81,7 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
         for entry in row {
             let text_x = match entry.swatch {
                 Some(series) => {
-                    let colour = PALETTE[series % PALETTE.len()];
+                    let colour = colour(series);
                     let (x0, x1) = (entry.x, entry.x + SWATCH);
                     area.draw(&Rectangle::new([(x0, y - 7), (x1, y + 7)], colour.mix(BAND_OPACITY).filled()))?;
                     area.draw(&PathElement::new(vec![(x0, y), (x1, y)], colour.stroke_width(2)))?;

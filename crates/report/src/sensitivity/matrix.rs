@@ -6,11 +6,11 @@ use std::path::{Path, PathBuf};
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::FontTransform;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::{FontStyle, FontTransform};
 
 use crate::claims::Verdict;
-use crate::plot::{FONT_FAMILY, PlotError};
+use crate::plot::{FONT_FAMILY, PlotError, register_font};
 
 /// The file stem of the verdict matrix under the figures directory.
 pub const MATRIX_STEM: &str = "sensitivity-verdicts";
@@ -34,18 +34,6 @@ pub struct VerdictMatrix {
     pub totals: Vec<String>,
     /// The heading of the totals column.
     pub totals_heading: String,
-}
-
-// The embedded DejaVu Sans of `plot` (registered under the same family, so
-// the two modules' figures are set in the same font).
-static DEJAVU_SANS: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
-
-fn register_font() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        let registered = plotters::style::register_font(FONT_FAMILY, FontStyle::Normal, DEJAVU_SANS).is_ok();
-        assert!(registered, "the embedded DejaVu Sans is a valid TrueType font");
-    });
 }
 
 // Geometry, in pixels.
