@@ -258,3 +258,46 @@ impl Environment for CrawlingRobot {
         Step { state: self.state, reward, terminal: false }
     }
 }
+
+impl RewardModel {
+    /// The best average reward per step of the [`measured`](Self::measured)
+    /// model: the 4-cycle (3,0) →right (3,1) →down (4,1) →left (4,0) →up
+    /// (3,0) pays 17 + 20 − 6 − 8 = 23 in 4 steps (docs/MODEL.md §4.1); no
+    /// policy earns more.
+    pub const MEASURED_BEST_AVERAGE_REWARD: f64 = 5.75;
+}
+
+#[cfg(test)]
+mod best_average_reward_tests {
+    use super::*;
+
+    /// Average-reward value iteration on the measured model: after enough
+    /// sweeps, the gain over `l` more (a multiple of every cycle length up
+    /// to 7) is the best average reward, in every state.
+    #[test]
+    fn value_iteration_finds_the_stated_best_average_reward() {
+        let model = RewardModel::measured();
+        let sweep = |h: &[f64]| -> Vec<f64> {
+            (0..SIDE * SIDE)
+                .map(|s| {
+                    (0..4)
+                        .map(|a| model.expected_reward(s, a) + h[CrawlingRobot::successor(s, a)])
+                        .fold(f64::NEG_INFINITY, f64::max)
+                })
+                .collect()
+        };
+        let (k, l) = (2000, 420);
+        let mut h = vec![0.0; SIDE * SIDE];
+        for _ in 0..k {
+            h = sweep(&h);
+        }
+        let start = h.clone();
+        for _ in 0..l {
+            h = sweep(&h);
+        }
+        for (s, (end, start)) in h.iter().zip(&start).enumerate() {
+            let gain = (end - start) / l as f64;
+            assert!((gain - RewardModel::MEASURED_BEST_AVERAGE_REWARD).abs() < 1e-9, "state {s}: gain {gain}");
+        }
+    }
+}
