@@ -26,6 +26,7 @@
 
 pub mod claims;
 pub mod labels;
+pub mod manifest;
 pub mod meta;
 pub mod paper;
 pub mod plot;

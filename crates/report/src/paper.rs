@@ -15,6 +15,7 @@ use rec_lambda::policy::ParameterScale;
 use rec_lambda_sweep::schema::{END, MEAN, RUNS, SEM};
 
 use crate::claims::{self, Claim, Point, Verdict, compare};
+use crate::manifest::{Manifest, ManifestError, RunTiming};
 use crate::plot::{Band, HeatMapLabels, LineFigure, PlotError, Runs, heatmap};
 use crate::results::{ResultsError, ResultsTable};
 
@@ -121,7 +122,10 @@ pub enum ReportError {
     /// Drawing a figure.
     #[error(transparent)]
     Plot(#[from] PlotError),
-    /// Reading the manifest.
+    /// Reading `manifest.json` or `timing.json`.
+    #[error(transparent)]
+    Manifest(#[from] ManifestError),
+    /// Reading a file other than a results table.
     #[error("cannot read {path}")]
     Read {
         /// The file.
@@ -526,22 +530,17 @@ pub struct Setup {
 ///
 /// # Errors
 ///
-/// As [`draw_figures`] and [`check_claims`]; `dir/rec/manifest.json` cannot
-/// be read ([`ReportError::Read`]), or `dir/report.md` cannot be written
+/// As [`draw_figures`] and [`check_claims`]; `dir/rec/manifest.json`, or
+/// the run's timing (`timing.json`, in older directories the manifest),
+/// cannot be read or lacks a field the report states
+/// ([`ReportError::Manifest`]); `dir/report.md` cannot be written
 /// ([`ReportError::Io`]).
 pub fn write_report(dir: &Path, paper: Paper, setup: &Setup) -> Result<PathBuf, ReportError> {
     let figures = draw_figures(dir, paper)?;
     let claims = check_claims(dir, paper)?;
     let rec = ResultsTable::summary(dir.join("rec"))?;
-    let manifest = fs::read_to_string(dir.join("rec").join("manifest.json"))
-        .map_err(|source| ReportError::Read { path: dir.join("rec/manifest.json"), source })?;
-    let manifest: serde_json::Value = serde_json::from_str(&manifest).unwrap_or_default();
-    // How long the REC experiment took: from the run's timing file; a
-    // directory written before timing.json existed has it in the manifest.
-    let timing: serde_json::Value = fs::read_to_string(dir.join("rec").join(rec_lambda_sweep::driver::TIMING_FILE))
-        .ok()
-        .and_then(|text| serde_json::from_str(&text).ok())
-        .unwrap_or_else(|| manifest.clone());
+    let manifest = Manifest::read(&dir.join("rec"))?;
+    let timing = RunTiming::read(&dir.join("rec"))?;
 
     let mut md = String::new();
     let _ = writeln!(md, "# Reproduction report: {}\n", paper.title());
@@ -551,12 +550,12 @@ pub fn write_report(dir: &Path, paper: Paper, setup: &Setup) -> Result<PathBuf, 
          Eligibility Traces*. Made by `{}` (rec-lambda {}), seed {}, {} runs per cell; the REC experiment \
          took {:.1} s on {} threads ({:.1} M agent steps/s).\n",
         setup.command,
-        manifest["crate_version"].as_str().unwrap_or("?"),
-        manifest["seed"],
-        manifest["runs"],
-        timing["wall_time_seconds"].as_f64().unwrap_or(f64::NAN),
-        timing["threads"],
-        timing["agent_steps_per_second"].as_f64().unwrap_or(f64::NAN) / 1e6,
+        manifest.crate_version,
+        manifest.seed,
+        manifest.runs,
+        timing.wall_time_seconds,
+        timing.threads,
+        timing.agent_steps_per_second / 1e6,
     );
     let _ = writeln!(md, "## Verdicts\n");
     let _ = writeln!(md, "| claim (MODEL.md §6) | verdict |\n|---|---|");
