@@ -152,6 +152,17 @@ fn a_missing_result_file_is_an_error_naming_it() {
 }
 
 #[test]
+fn a_manifest_without_a_field_the_report_reads_is_an_error_naming_the_field() {
+    let dir = TempDir::new().unwrap();
+    write_summary(dir.path(), "baseline", &baseline_rows());
+    let rec = dir.path().join("fig3/baseline/rec");
+    fs::write(rec.join("manifest.json"), r#"{"seed": 1, "runs": 30, "cells": []}"#).unwrap();
+    let error = write_report(dir.path(), &plan(vec![car_variant("baseline", Choice::None)])).unwrap_err();
+    let chain = format!("{error}: {}", std::error::Error::source(&error).map_or(String::new(), |e| e.to_string()));
+    assert!(chain.contains("manifest.json") && chain.contains("crate_version"), "{chain}");
+}
+
+#[test]
 fn the_variants_change_one_choice_each_and_only_rec_settings_share_the_fixed_sweeps() {
     for profile in [Profile::Quick, Profile::Full] {
         let all = variants(profile);
