@@ -23,7 +23,7 @@ enum Command {
     /// Run the paper's experiments (fig2, fig3 or all), draw the figures and write a claim-by-claim report; check every claim again under changed open choices (sensitivity); or let REC learn λ and α against fixed grids (meta).
     Reproduce(cli::reproduce::ReproduceArgs),
     /// Redraw the figures (and report) of a results directory.
-    Plot(cli::reproduce::PlotArgs),
+    Plot(cli::plot::PlotArgs),
     /// Print a mountain car's trajectory as CSV under a list of actions or a policy file.
     Trace(cli::trace::TraceArgs),
     /// Print a tabular task's full transition model as CSV (state,action,probability,next_state,reward,terminal).
@@ -38,7 +38,7 @@ fn main() -> std::process::ExitCode {
         Command::Trace(args) => report(cli::trace::trace(&args)),
         Command::Reproduce(args) => report(cli::reproduce::reproduce(&args)),
         Command::Merge(args) => report(cli::merge::merge(&args)),
-        Command::Plot(args) => report(cli::reproduce::plot(&args)),
+        Command::Plot(args) => report(cli::plot::plot(&args)),
         Command::Model(args) => report(cli::model::model(&args)),
         Command::Keys => {
             print!("{}", rec_lambda_sweep::config::reference_markdown());

@@ -1,11 +1,10 @@
 //! The subcommands of the `rec-lambda` binary, one module each.
 
 pub mod merge;
-pub mod meta;
 pub mod model;
+pub mod plot;
 pub mod reproduce;
 pub mod run;
-pub mod sensitivity;
 pub mod trace;
 
 /// `1 cell`, `2 cells`: `n` and `noun`, plural unless `n` is 1.

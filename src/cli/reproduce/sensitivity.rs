@@ -2,7 +2,7 @@
 //! again under one-at-a-time changes of the choices the paper left open.
 //!
 //! The variants are data ([`rec_lambda_report::sensitivity::variants`]);
-//! each runs through `reproduce`'s own experiment path ([`run_rec`],
+//! each runs through the figures' own experiment path ([`run_rec`],
 //! [`run_fixed`]: the shipped experiment files, overrides through the same
 //! config reader), resuming finished work, and the report reads the result
 //! files back through the same claim checkers.
@@ -18,8 +18,8 @@ use rec_lambda_report::sensitivity::{
 };
 use rec_lambda_sweep::config::Experiment;
 
-use super::reproduce::{RESUME, experiment, figure_toml, run_fixed, run_rec};
-use super::run::execute;
+use super::shipped::{RESUME, command, experiment, figure_toml, run_fixed, run_rec};
+use crate::cli::run::execute;
 
 /// Runs every variant into `<out>/sensitivity` and writes its report.
 pub fn reproduce(out: &Path, quick: bool, seed: Option<u64>, threads: usize) -> Result<()> {
@@ -86,13 +86,7 @@ pub fn reproduce(out: &Path, quick: bool, seed: Option<u64>, threads: usize) -> 
             file.display()
         );
     }
-    let mut command = "rec-lambda reproduce sensitivity".to_string();
-    if quick {
-        command += " --quick";
-    }
-    if let Some(seed) = seed {
-        command += &format!(" --seed {seed}");
-    }
+    let command = command("sensitivity", quick, seed);
     let wall_seconds = start.elapsed().as_secs_f64();
     // An earlier invocation of the same command into the same directory
     // (interrupted, or rerun to redraw) adds its wall time; any other plan

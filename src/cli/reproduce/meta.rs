@@ -17,20 +17,8 @@ use rec_lambda_report::meta::{
 };
 use rec_lambda_report::results::ResultsTable;
 
-use super::reproduce::{RESUME, experiment};
-use super::run::execute;
-
-/// The shipped experiment files, compiled in so `reproduce meta` works from any directory.
-const CRAWLER_TOML: &str = include_str!("../../experiments/meta-crawler.toml");
-const CAR_TOML: &str = include_str!("../../experiments/meta-mountain-car-two-goals.toml");
-
-/// The shipped experiment file of `task`.
-fn meta_toml(task: MetaTask) -> &'static str {
-    match task {
-        MetaTask::Crawler => CRAWLER_TOML,
-        MetaTask::Car => CAR_TOML,
-    }
-}
+use super::shipped::{RESUME, command, experiment, meta_toml};
+use crate::cli::run::execute;
 
 /// Runs every experiment of both tasks into `<out>/meta` and writes the report.
 pub fn reproduce(out: &Path, quick: bool, seed: Option<u64>, threads: usize) -> Result<()> {
@@ -55,14 +43,12 @@ pub fn reproduce(out: &Path, quick: bool, seed: Option<u64>, threads: usize) -> 
         }
         tasks.push(task.setup(meta_toml(task), experiments));
     }
-    let mut command = "rec-lambda reproduce meta".to_string();
-    if quick {
-        command += " --quick";
-    }
-    if let Some(seed) = seed {
-        command += &format!(" --seed {seed}");
-    }
-    let setup = MetaSetup { command, tasks, wall_time_seconds: start.elapsed().as_secs_f64(), threads };
+    let setup = MetaSetup {
+        command: command("meta", quick, seed),
+        tasks,
+        wall_time_seconds: start.elapsed().as_secs_f64(),
+        threads,
+    };
     let report = meta::write_report(&root, &setup)?;
     std::fs::write(root.join("setup.json"), serde_json::to_string_pretty(&setup)? + "\n")
         .with_context(|| format!("cannot write {}", root.join("setup.json").display()))?;
