@@ -91,11 +91,15 @@ impl CustomEnvironment for Gridworld {
     fn build(lookup: &dyn Lookup) -> Result<Self, SettingError> {
         let size = lookup.integer(&SIZE).unwrap_or(5);
         if !(2..=1000).contains(&size) {
-            return Err(ParameterError { name: "size", value: size as f64, allowed: "2 ≤ size ≤ 1000".into() }.into());
+            let error = ParameterError { name: "size", value: size as f64, allowed: "2 ≤ size ≤ 1000".into() };
+            return Err(SettingError::invalid(&SIZE, error));
         }
         let slip = lookup.number_or(&SLIP, 0.0);
         if !(0.0..=1.0).contains(&slip) {
-            return Err(ParameterError { name: "slip", value: slip, allowed: "0 ≤ slip ≤ 1".into() }.into());
+            return Err(SettingError::invalid(
+                &SLIP,
+                ParameterError { name: "slip", value: slip, allowed: "0 ≤ slip ≤ 1".into() },
+            ));
         }
         Ok(Self { size: size as usize, slip, position: 0 })
     }

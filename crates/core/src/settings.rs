@@ -76,7 +76,8 @@ pub struct Setting {
 
 impl Setting {
     /// The last path component: the setting's output-column name, and the
-    /// name a [`ParameterError`] about it carries.
+    /// name of the parameter it sets in the part built from it (so the name
+    /// a [`ParameterError`] about it carries).
     pub fn name(&self) -> &'static str {
         self.path.rsplit('.').next().unwrap_or(self.path)
     }
@@ -107,9 +108,16 @@ pub enum SettingError {
     /// A required setting is absent.
     #[error("missing setting `{}`: {} ({})", .0.path, .0.default, .0.doc.trim_end_matches('.'))]
     Missing(&'static Setting),
-    /// A value outside its range; `name` is a setting's [`Setting::name`].
-    #[error(transparent)]
-    Invalid(#[from] ParameterError),
+    /// A value outside its range.
+    #[error("`{}` = {} is out of range: allowed is {}", .setting.path, .error.value, .error.allowed)]
+    Invalid {
+        /// The setting the value was read from (or, for a value at its
+        /// default, the setting that would set it).
+        setting: &'static Setting,
+        /// What the part built from it refused: the value and what is
+        /// allowed, in the part's own words.
+        error: ParameterError,
+    },
     /// A combination of settings that cannot work together.
     #[error("`{}` = {value} is not allowed: use {allowed}", .setting.path)]
     Conflict {
@@ -120,6 +128,46 @@ pub enum SettingError {
         /// What is allowed instead.
         allowed: String,
     },
+}
+
+impl SettingError {
+    /// `error` about the value of `setting`.
+    ///
+    /// ```
+    /// use rec_lambda::ParameterError;
+    /// use rec_lambda::experiment::AGENT_LAMBDA;
+    /// use rec_lambda::settings::SettingError;
+    /// let error = ParameterError { name: "lambda", value: 1.5, allowed: "0 ≤ lambda ≤ 1".into() };
+    /// let err = SettingError::invalid(&AGENT_LAMBDA, error);
+    /// assert_eq!(err.to_string(), "`agent.lambda` = 1.5 is out of range: allowed is 0 ≤ lambda ≤ 1");
+    /// ```
+    pub fn invalid(setting: &'static Setting, error: ParameterError) -> Self {
+        SettingError::Invalid { setting, error }
+    }
+
+    /// `error` of a part built from `settings` (a [`ParameterError`] names
+    /// the part's parameter, `lambda`), about the one of them whose
+    /// [`name`](Setting::name) is that parameter's: the builder that read the
+    /// settings says which they are, nothing is looked up elsewhere.
+    ///
+    /// A parameter none of `settings` is named as is a builder's mistake
+    /// (tests build every part's errors); the first setting stands in for it.
+    pub(crate) fn invalid_in(settings: impl IntoIterator<Item = &'static Setting>, error: ParameterError) -> Self {
+        let mut settings = settings.into_iter().peekable();
+        let first = *settings.peek().expect("a part is built from at least one setting");
+        let setting = settings.find(|s| s.name() == error.name);
+        debug_assert!(setting.is_some(), "no setting of the part is named {:?}", error.name);
+        SettingError::invalid(setting.unwrap_or(first), error)
+    }
+
+    /// The setting concerned.
+    pub fn setting(&self) -> &'static Setting {
+        match self {
+            SettingError::Missing(setting)
+            | SettingError::Invalid { setting, .. }
+            | SettingError::Conflict { setting, .. } => setting,
+        }
+    }
 }
 
 /// Where a builder reads the values of one cell.

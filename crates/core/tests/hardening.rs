@@ -264,8 +264,8 @@ fn rewards_beyond_the_scale_are_refused_and_never_give_garbage() {
                 let cell = cell(environment.clone(), agent, kind, control);
                 let what = format!("{} {} {} with {key} too large", environment.kind(), kind.name(), control.name());
                 let err = cell.clone().validated().expect_err(&what);
-                assert_eq!(err.name, key, "{what}: {err}");
-                assert!(err.allowed.contains("1e100"), "{what}: {err}");
+                assert_eq!(err.setting().path, format!("environment.{key}"), "{what}: {err}");
+                assert!(err.to_string().contains("1e100"), "{what}: {err}");
                 if let Err(e) = finite_or_error(&cell, &what) {
                     assert!(e.runs.end <= RUNS && e.runs.start < e.runs.end && !e.what.is_empty(), "{what}: {e}");
                     errors += 1;

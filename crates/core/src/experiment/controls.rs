@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::policies::PolicyKind;
 use crate::control::{Advantage, RecParams, Rho};
+use crate::policy::ParameterScale;
 use crate::settings::{Lookup, Setting, SettingError, SettingType, choice};
 
 /// `exploration.control`.
@@ -106,51 +107,42 @@ pub const DEFAULT_ADVANTAGE_CLIP: f64 = 3.0;
 /// The default of `rec.segment_steps`.
 pub const DEFAULT_SEGMENT_STEPS: NonZeroU64 = NonZeroU64::new(100).expect("100 > 0");
 
-/// The θ-space REC settings that a policy's own section overrides
-/// (`[rec.softmax] theta_max = 2`): their paths are `rec.<policy>.<name>`.
-#[macro_export]
-#[doc(hidden)]
-macro_rules! policy_rec_settings {
-    ($policy:literal) => {
-        [
-            $crate::settings::Setting {
-                path: concat!("rec.", $policy, ".theta_min"),
-                ty: $crate::settings::SettingType::Number,
-                sweepable: true,
-                default: "rec.theta_min",
-                doc: concat!($policy, ": rec.theta_min for this policy's cells (a mixed sweep's bounds per policy)."),
-                read_by: concat!(
-                    "it is read only by cells with policy = \"",
-                    $policy,
-                    "\" under rec-local or rec-global"
-                ),
-            },
-            $crate::settings::Setting {
-                path: concat!("rec.", $policy, ".theta_max"),
-                ty: $crate::settings::SettingType::Number,
-                sweepable: true,
-                default: "rec.theta_max",
-                doc: concat!($policy, ": rec.theta_max for this policy's cells."),
-                read_by: concat!(
-                    "it is read only by cells with policy = \"",
-                    $policy,
-                    "\" under rec-local or rec-global"
-                ),
-            },
-            $crate::settings::Setting {
-                path: concat!("rec.", $policy, ".mu_init"),
-                ty: $crate::settings::SettingType::Number,
-                sweepable: true,
-                default: "rec.mu_init",
-                doc: concat!($policy, ": rec.mu_init for this policy's cells."),
-                read_by: concat!(
-                    "it is read only by cells with policy = \"",
-                    $policy,
-                    "\" under rec-local or rec-global"
-                ),
-            },
-        ]
-    };
+/// The settings a REC control of the exploration parameter reads: `[rec]`'s,
+/// but for the θ bounds and μ₀ the policy's own section's (`[rec.softmax]`)
+/// where a cell sets them.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct RecSettings {
+    /// `rec.theta_min` or `rec.<policy>.theta_min`.
+    pub(super) theta_min: &'static Setting,
+    /// `rec.theta_max` or `rec.<policy>.theta_max`.
+    pub(super) theta_max: &'static Setting,
+    /// `rec.mu_init` or `rec.<policy>.mu_init`.
+    pub(super) mu_init: &'static Setting,
+}
+
+impl RecSettings {
+    /// `[rec]`'s own, which a cell written out (no policy section) reads.
+    pub(super) const SHARED: Self =
+        Self { theta_min: &REC_SETTINGS[1], theta_max: &REC_SETTINGS[2], mu_init: &REC_SETTINGS[3] };
+
+    /// The settings `policy`'s cells read in `lookup`: the policy's section
+    /// where it sets a value, else `[rec]`.
+    pub(super) fn read(policy: PolicyKind, lookup: &dyn Lookup) -> Self {
+        let [theta_min, theta_max, mu_init] = policy.decl().rec_settings;
+        let own_or_shared = |own: &'static Setting, shared| if lookup.get(own).is_some() { own } else { shared };
+        Self {
+            theta_min: own_or_shared(theta_min, Self::SHARED.theta_min),
+            theta_max: own_or_shared(theta_max, Self::SHARED.theta_max),
+            mu_init: own_or_shared(mu_init, Self::SHARED.mu_init),
+        }
+    }
+
+    /// Every setting a REC control's [`RecParams`] are read from: these, the
+    /// rest of [`REC_SETTINGS`] and [`REC_ADVANTAGE_CLIP`].
+    fn all(&self) -> [&'static Setting; 8] {
+        let [step_size, _, _, _, sigma_init, sigma_min, sigma_max] = &REC_SETTINGS;
+        [step_size, self.theta_min, self.theta_max, self.mu_init, sigma_init, sigma_min, sigma_max, &REC_ADVANTAGE_CLIP]
+    }
 }
 
 /// What a control is, for the rest of the system.
@@ -193,7 +185,7 @@ pub enum ControlKind {
 }
 
 impl ControlKind {
-    /// All four.
+    /// Every control, in the order of the reference.
     pub const ALL: [ControlKind; 4] = [Self::Fixed, Self::RecLocal, Self::RecGlobal, Self::RecSegment];
 
     /// Their names.
@@ -274,24 +266,54 @@ impl ControlSpec {
     /// [`SettingError::Missing`] for a fixed control without its value.
     pub fn build(kind: ControlKind, policy: PolicyKind, alpha: f64, lookup: &dyn Lookup) -> Result<Self, SettingError> {
         let rec = || {
-            let [step_size, theta_min, theta_max, mu_init, sigma_init, sigma_min, sigma_max] = &REC_SETTINGS;
+            let [step_size, _, _, _, sigma_init, sigma_min, sigma_max] = &REC_SETTINGS;
             let defaults = RecParams::defaults(policy.scale(), lookup.number_or(step_size, alpha));
-            // The policy's own section first, then [rec], then the default.
-            let [own_theta_min, own_theta_max, own_mu_init] = policy.decl().rec_settings;
-            let theta = |own: &'static Setting, shared: &'static Setting, default: f64| {
-                lookup.number(own).unwrap_or_else(|| lookup.number_or(shared, default))
-            };
+            let RecSettings { theta_min, theta_max, mu_init } = RecSettings::read(policy, lookup);
             let mut rec = defaults;
             let b = &mut rec.bounds;
-            b.theta_min = theta(own_theta_min, theta_min, defaults.bounds.theta_min);
-            b.theta_max = theta(own_theta_max, theta_max, defaults.bounds.theta_max);
+            b.theta_min = lookup.number_or(theta_min, defaults.bounds.theta_min);
+            b.theta_max = lookup.number_or(theta_max, defaults.bounds.theta_max);
             b.sigma_min = lookup.number_or(sigma_min, defaults.bounds.sigma_min);
             b.sigma_max = lookup.number_or(sigma_max, defaults.bounds.sigma_max);
-            rec.mu_init = theta(own_mu_init, mu_init, defaults.mu_init);
+            rec.mu_init = lookup.number_or(mu_init, defaults.mu_init);
             rec.sigma_init = lookup.number_or(sigma_init, defaults.sigma_init);
             rec
         };
         Self::build_rec(kind, lookup, rec, || lookup.required_number(&EXPLORATION_VALUE))
+    }
+
+    /// Checks the control of `policy`'s exploration parameter: a fixed
+    /// value in the policy's range (ε ∈ [0, 1], τ and φ > 0); REC's θ bounds
+    /// in it too (ε ∈ [0, 1]; |log τ|, |log φ| ≤ 700), and REC's own
+    /// settings. Errors name the setting each value was read from
+    /// (`rec_settings`).
+    pub(super) fn validated(self, policy: PolicyKind, rec_settings: &RecSettings) -> Result<Self, SettingError> {
+        match self {
+            ControlSpec::Fixed { value } => {
+                policy
+                    .value_range()
+                    .check(EXPLORATION_VALUE.name(), value)
+                    .map_err(|e| SettingError::invalid(&EXPLORATION_VALUE, policy.explain(e, "the")))?;
+            }
+            ControlSpec::RecLocal(rec)
+            | ControlSpec::RecGlobal(rec)
+            | ControlSpec::RecSegment(SegmentParams { rec, .. }) => {
+                let what = match policy.scale() {
+                    ParameterScale::Linear => "θ is the",
+                    ParameterScale::Log => "θ is the log of the",
+                };
+                let theta = policy.theta_range();
+                for (setting, value) in
+                    [(rec_settings.theta_min, rec.bounds.theta_min), (rec_settings.theta_max, rec.bounds.theta_max)]
+                {
+                    theta
+                        .check(setting.name(), value)
+                        .map_err(|e| SettingError::invalid(setting, policy.explain(e, what)))?;
+                }
+                rec.validated().map_err(|e| SettingError::invalid_in(rec_settings.all(), e))?;
+            }
+        }
+        Ok(self)
     }
 
     /// The control `kind` with REC's settings `rec()` (read only for a REC

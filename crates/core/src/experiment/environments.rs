@@ -9,7 +9,7 @@
 
 use serde::Serialize;
 
-use super::spec::check_reward_scale;
+use super::job::ChunkRunner;
 use crate::env::{
     CliffWalkingSettings, ContinuousEnvironment, CrawlingRobot, Environment, FROZEN_LAKE_GOALS, FixedActions,
     FrozenLakeError, FrozenLakeSettings, MOUNTAIN_CAR_BINS, ModelEnvironment, MountainCar, Tabular, TaxiSettings,
@@ -17,6 +17,14 @@ use crate::env::{
 };
 use crate::error::ParameterError;
 use crate::settings::{Lookup, Setting, SettingError, SettingType, SettingValue, Values};
+
+/// The largest reward scale a validated cell may have: `|step_reward|`,
+/// `|left_goal_reward|`, `|right_goal_reward|` and `reward_noise_sd` are at
+/// most this. Returns, action values, REC's `ρ − ρ̄` and the variances of the
+/// results over runs then stay hundreds of orders of magnitude inside f64's
+/// range (about 1.8e308), however long the runs; rewards near 1e154 already
+/// overflow a variance.
+pub const MAX_REWARD_SCALE: f64 = 1e100;
 
 /// The most state-action pairs a tabular task may have
 /// ([`TraceList::MAX_PAIRS`](crate::agent::TraceList::MAX_PAIRS)).
@@ -395,7 +403,7 @@ impl EnvironmentKind {
                 rainy_probability: lookup.number_or(&RAINY_PROBABILITY, TaxiSettings::default().rainy_probability),
             }),
         };
-        Ok(spec.validated()?)
+        spec.validated()
     }
 }
 
@@ -504,42 +512,58 @@ impl EnvironmentSpec {
     }
 
     /// Checks the settings: the task's own ([`TwoGoalSettings::validate`]),
-    /// rewards of at most [`MAX_REWARD_SCALE`](super::MAX_REWARD_SCALE), and
-    /// a grid of at most [`MAX_STATE_ACTION_PAIRS`] state-action pairs.
+    /// rewards of at most [`MAX_REWARD_SCALE`], and a grid of at most
+    /// [`MAX_STATE_ACTION_PAIRS`] state-action pairs.
     ///
     /// # Errors
-    /// The first setting out of its range.
-    pub fn validated(self) -> Result<Self, ParameterError> {
+    /// The first setting out of its range, as a [`SettingError::Invalid`]
+    /// naming it.
+    pub fn validated(self) -> Result<Self, SettingError> {
         match &self {
             EnvironmentSpec::Crawler { reward_noise_sd } => {
-                check_reward_scale("reward_noise_sd", *reward_noise_sd, false)?;
+                check_reward_scale(&REWARD_NOISE_SD, *reward_noise_sd, false)?;
             }
             EnvironmentSpec::MountainCar { bins } => check_bins(bins, MountainCar::new().num_actions())?,
             EnvironmentSpec::TwoGoalMountainCar { bins, settings } => {
+                let [step, left, right, _, _, accelerations, ..] = &TWO_GOAL_SETTINGS;
                 settings.validate().map_err(|e| match e {
-                    TwoGoalSettingsError::Parameter(p) => p,
-                    TwoGoalSettingsError::NoActions => ParameterError {
-                        name: "accelerations",
-                        value: 0.0,
-                        allowed: "at least one acceleration".into(),
-                    },
+                    TwoGoalSettingsError::Parameter(p) => {
+                        SettingError::invalid_in(TWO_GOAL.settings.iter().copied(), p)
+                    }
+                    TwoGoalSettingsError::NoActions => SettingError::invalid(
+                        accelerations,
+                        ParameterError {
+                            name: accelerations.name(),
+                            value: 0.0,
+                            allowed: "at least one acceleration".into(),
+                        },
+                    ),
                 })?;
-                check_reward_scale("step_reward", settings.step_reward, true)?;
-                check_reward_scale("left_goal_reward", settings.left_goal_reward, true)?;
-                check_reward_scale("right_goal_reward", settings.right_goal_reward, true)?;
+                check_reward_scale(step, settings.step_reward, true)?;
+                check_reward_scale(left, settings.left_goal_reward, true)?;
+                check_reward_scale(right, settings.right_goal_reward, true)?;
                 check_bins(bins, settings.accelerations.len())?;
             }
             EnvironmentSpec::FrozenLake(lake) => lake.validate().map_err(|e| match e {
-                FrozenLakeError::SuccessRate(x) => {
-                    ParameterError { name: SUCCESS_RATE.name(), value: x, allowed: "a probability in [0, 1]".into() }
-                }
-                other => ParameterError { name: DESC.name(), value: f64::NAN, allowed: other.to_string() },
+                FrozenLakeError::SuccessRate(x) => SettingError::invalid(
+                    &SUCCESS_RATE,
+                    ParameterError { name: SUCCESS_RATE.name(), value: x, allowed: "a probability in [0, 1]".into() },
+                ),
+                other => SettingError::invalid(
+                    &DESC,
+                    ParameterError { name: DESC.name(), value: f64::NAN, allowed: other.to_string() },
+                ),
             })?,
             EnvironmentSpec::CliffWalking(_) => {}
-            EnvironmentSpec::Taxi(taxi) => taxi.validate().map_err(|e| ParameterError {
-                name: RAINY_PROBABILITY.name(),
-                value: e.0,
-                allowed: "a probability in [0, 1]".into(),
+            EnvironmentSpec::Taxi(taxi) => taxi.validate().map_err(|e| {
+                SettingError::invalid(
+                    &RAINY_PROBABILITY,
+                    ParameterError {
+                        name: RAINY_PROBABILITY.name(),
+                        value: e.0,
+                        allowed: "a probability in [0, 1]".into(),
+                    },
+                )
             })?,
             EnvironmentSpec::Custom(_) => {}
         }
@@ -547,24 +571,42 @@ impl EnvironmentSpec {
     }
 }
 
+/// Checks that the reward `setting` is at most [`MAX_REWARD_SCALE`] in
+/// magnitude (and not negative, if `signed` is false).
+fn check_reward_scale(setting: &'static Setting, value: f64, signed: bool) -> Result<(), SettingError> {
+    let low = if signed { "-1e100" } else { "0" };
+    if value.abs() <= MAX_REWARD_SCALE && (signed || value >= 0.0) {
+        return Ok(());
+    }
+    let name = setting.name();
+    Err(SettingError::invalid(
+        setting,
+        ParameterError {
+            name,
+            value,
+            allowed: format!("{low} ≤ {name} ≤ 1e100 (larger rewards can overflow returns and their variances)"),
+        },
+    ))
+}
+
 /// At least one bin per dimension, and a table the trace list can index.
-fn check_bins(bins: &[usize; 2], actions: usize) -> Result<(), ParameterError> {
+fn check_bins(bins: &[usize; 2], actions: usize) -> Result<(), SettingError> {
+    let invalid = |value, allowed| SettingError::invalid(&BINS, ParameterError { name: BINS.name(), value, allowed });
     for &b in bins {
         if b == 0 {
-            return Err(ParameterError { name: "bins", value: 0.0, allowed: "at least 1 bin per dimension".into() });
+            return Err(invalid(0.0, "at least 1 bin per dimension".into()));
         }
     }
     let pairs = (bins[0] as u64).checked_mul(bins[1] as u64).and_then(|states| states.checked_mul(actions as u64));
     if pairs.is_none_or(|p| p > MAX_STATE_ACTION_PAIRS) {
-        return Err(ParameterError {
-            name: "bins",
-            value: bins[0] as f64 * bins[1] as f64,
-            allowed: format!(
+        return Err(invalid(
+            bins[0] as f64 * bins[1] as f64,
+            format!(
                 "fewer bins: {} × {} states × {actions} actions exceed the {MAX_STATE_ACTION_PAIRS} state-action pairs \
                  a table may have",
                 bins[0], bins[1]
             ),
-        });
+        ));
     }
     Ok(())
 }
@@ -595,7 +637,7 @@ pub struct CustomEntry {
     pub decl: &'static EnvironmentDecl,
     /// Builds the task and runs one chunk of a cell on it (the cell's
     /// policy and control dispatched statically inside).
-    pub(super) run: super::dispatch::ChunkRunner,
+    pub(super) run: ChunkRunner,
     /// Builds the task alone, to check a cell's settings.
     pub(super) check: fn(&Values) -> Result<(usize, usize), SettingError>,
 }

@@ -8,7 +8,7 @@
 
 use serde::Serialize;
 
-use super::controls::{ControlKind, ControlSpec, REC_SETTINGS};
+use super::controls::{ControlKind, ControlSpec, REC_ADVANTAGE_CLIP, REC_SETTINGS};
 use crate::control::{RecBounds, RecParams};
 use crate::error::ParameterError;
 use crate::policy::ParameterScale;
@@ -201,30 +201,41 @@ pub struct MetaSlot {
 impl MetaSlot {
     /// Checks the slot of `param`: REC's settings, and that every value it
     /// can draw is one the parameter allows (θ bounds through the scale).
-    /// Errors name the setting by its full path (`meta.alpha.theta_max`).
-    pub fn validated(self, param: MetaParam) -> Result<Self, ParameterError> {
+    ///
+    /// # Errors
+    /// A [`SettingError::Invalid`] naming the slot's setting
+    /// (`meta.alpha.theta_max`).
+    pub fn validated(self, param: MetaParam) -> Result<Self, SettingError> {
         let decl = param.decl();
-        let path = |name: &'static str| decl.settings.iter().find(|s| s.name() == name).map_or(name, |s| s.path);
-        let rec = self.control.rec().copied().ok_or_else(|| ParameterError {
-            name: decl.settings[0].path,
-            value: f64::NAN,
-            allowed: "a REC control (a fixed slot uses the agent's value)".into(),
+        let [control, _, _, theta_min_setting, theta_max_setting, ..] = decl.settings;
+        let rec = self.control.rec().copied().ok_or_else(|| {
+            SettingError::invalid(
+                control,
+                ParameterError {
+                    name: control.name(),
+                    value: f64::NAN,
+                    allowed: "a REC control (a fixed slot uses the agent's value)".into(),
+                },
+            )
         })?;
-        rec.validated().map_err(|e| ParameterError { name: path(e.name), ..e })?;
+        rec.validated().map_err(|e| SettingError::invalid_in(decl.settings.iter().chain([&REC_ADVANTAGE_CLIP]), e))?;
         let RecBounds { theta_min, theta_max, .. } = rec.bounds;
         let theta_limit = match self.scale {
             ParameterScale::Linear => 1.0,
             ParameterScale::Log => 0.0,
         };
         if theta_max > theta_limit {
-            return Err(ParameterError {
-                name: path("theta_max"),
-                value: theta_max,
-                allowed: format!(
-                    "theta_max ≤ {theta_limit}: on the {} scale larger θ give {} > 1 ({})",
-                    self.scale, decl.symbol, decl.allowed
-                ),
-            });
+            return Err(SettingError::invalid(
+                theta_max_setting,
+                ParameterError {
+                    name: theta_max_setting.name(),
+                    value: theta_max,
+                    allowed: format!(
+                        "theta_max ≤ {theta_limit}: on the {} scale larger θ give {} > 1 ({})",
+                        self.scale, decl.symbol, decl.allowed
+                    ),
+                },
+            ));
         }
         let low_ok = match self.scale {
             ParameterScale::Linear if decl.allows_zero => theta_min >= 0.0,
@@ -237,11 +248,14 @@ impl MetaSlot {
                 (ParameterScale::Linear, false) => "theta_min > 0",
                 (ParameterScale::Log, _) => "theta_min ≥ −700 (e^θ would underflow to 0)",
             };
-            return Err(ParameterError {
-                name: path("theta_min"),
-                value: theta_min,
-                allowed: format!("{bound} ({} = θ{}; {})", decl.symbol, self.scale_text(), decl.allowed),
-            });
+            return Err(SettingError::invalid(
+                theta_min_setting,
+                ParameterError {
+                    name: theta_min_setting.name(),
+                    value: theta_min,
+                    allowed: format!("{bound} ({} = θ{}; {})", decl.symbol, self.scale_text(), decl.allowed),
+                },
+            ));
         }
         Ok(self)
     }
@@ -291,7 +305,10 @@ impl MetaSpec {
     }
 
     /// Checks both slots ([`MetaSlot::validated`]).
-    pub fn validated(self) -> Result<Self, ParameterError> {
+    ///
+    /// # Errors
+    /// As [`MetaSlot::validated`].
+    pub fn validated(self) -> Result<Self, SettingError> {
         Ok(Self {
             lambda: self.lambda.map(|s| s.validated(MetaParam::Lambda)).transpose()?,
             alpha: self.alpha.map(|s| s.validated(MetaParam::Alpha)).transpose()?,

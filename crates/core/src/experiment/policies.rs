@@ -47,10 +47,55 @@ pub struct PolicyDecl {
     pub rec_settings: [&'static Setting; 3],
 }
 
-const EGREEDY_REC: [Setting; 3] = crate::policy_rec_settings!("egreedy");
-const SOFTMAX_REC: [Setting; 3] = crate::policy_rec_settings!("softmax");
-const MBE_REC: [Setting; 3] = crate::policy_rec_settings!("mbe");
-const VDBE_SOFTMAX_REC: [Setting; 3] = crate::policy_rec_settings!("vdbe-softmax");
+/// The θ-space REC settings that a policy's own section overrides
+/// (`[rec.softmax] theta_max = 2`): their paths are `rec.<policy>.<name>`.
+macro_rules! policy_rec_settings {
+    ($policy:literal) => {
+        [
+            $crate::settings::Setting {
+                path: concat!("rec.", $policy, ".theta_min"),
+                ty: $crate::settings::SettingType::Number,
+                sweepable: true,
+                default: "rec.theta_min",
+                doc: concat!($policy, ": rec.theta_min for this policy's cells (a mixed sweep's bounds per policy)."),
+                read_by: concat!(
+                    "it is read only by cells with policy = \"",
+                    $policy,
+                    "\" under rec-local or rec-global"
+                ),
+            },
+            $crate::settings::Setting {
+                path: concat!("rec.", $policy, ".theta_max"),
+                ty: $crate::settings::SettingType::Number,
+                sweepable: true,
+                default: "rec.theta_max",
+                doc: concat!($policy, ": rec.theta_max for this policy's cells."),
+                read_by: concat!(
+                    "it is read only by cells with policy = \"",
+                    $policy,
+                    "\" under rec-local or rec-global"
+                ),
+            },
+            $crate::settings::Setting {
+                path: concat!("rec.", $policy, ".mu_init"),
+                ty: $crate::settings::SettingType::Number,
+                sweepable: true,
+                default: "rec.mu_init",
+                doc: concat!($policy, ": rec.mu_init for this policy's cells."),
+                read_by: concat!(
+                    "it is read only by cells with policy = \"",
+                    $policy,
+                    "\" under rec-local or rec-global"
+                ),
+            },
+        ]
+    };
+}
+
+const EGREEDY_REC: [Setting; 3] = policy_rec_settings!("egreedy");
+const SOFTMAX_REC: [Setting; 3] = policy_rec_settings!("softmax");
+const MBE_REC: [Setting; 3] = policy_rec_settings!("mbe");
+const VDBE_SOFTMAX_REC: [Setting; 3] = policy_rec_settings!("vdbe-softmax");
 
 const EGREEDY: PolicyDecl = PolicyDecl {
     name: "egreedy",
@@ -81,7 +126,7 @@ const VDBE_SOFTMAX: PolicyDecl = PolicyDecl {
     rec_settings: [&VDBE_SOFTMAX_REC[0], &VDBE_SOFTMAX_REC[1], &VDBE_SOFTMAX_REC[2]],
 };
 
-/// The four policies of Section 3.
+/// The policies of the paper's Section 3.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum PolicyKind {
@@ -96,7 +141,7 @@ pub enum PolicyKind {
 }
 
 impl PolicyKind {
-    /// All four, in the paper's order.
+    /// Every policy, in the paper's order.
     pub const ALL: [PolicyKind; 4] = [Self::Egreedy, Self::Softmax, Self::Mbe, Self::VdbeSoftmax];
 
     /// Their names.

@@ -1,14 +1,19 @@
-//! A cell's fully resolved settings: everything one group of runs needs.
+//! A cell's fully resolved settings: everything one group of runs needs, the
+//! agent's settings, and the key that seeds its runs.
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
-use super::controls::{ControlKind, ControlSpec, EXPLORATION_CONTROL};
-use super::environments::{ENVIRONMENT_KIND, EnvironmentSpec};
+use super::controls::{
+    ControlKind, ControlSpec, EXPLORATION_CONTROL, EXPLORATION_VALUE, REC_SETTINGS, REC_SHARED_SETTINGS, RecSettings,
+};
+use super::dispatch::LearnerSpec;
+use super::environments::{ENVIRONMENT_KIND, EnvironmentKind, EnvironmentSpec};
+use super::horizon::{CURVE_BIN, Horizon, MAX_EPISODE_STEPS, RUN_EPISODES, RUN_STEPS};
 use super::meta::{MetaParam, MetaSpec};
-use super::policies::{EXPLORATION_POLICY, PolicyKind, PolicySpec};
+use super::policies::{BOLTZMANN_TEMPERATURE, EXPLORATION_POLICY, PolicyKind, PolicySpec};
+use super::record::MetricNames;
 use crate::agent::QLambdaParams;
-use crate::error::{ParameterError, Range};
-use crate::policy::ParameterScale;
+use crate::error::Range;
 use crate::settings::{Lookup, Setting, SettingError, SettingType};
 
 const fn agent_setting(path: &'static str, ty: SettingType, default: &'static str, doc: &'static str) -> Setting {
@@ -45,112 +50,23 @@ pub const Q_INIT: Setting = agent_setting(
     "Initial value of every Q(s,a); values above what the task can return make a greedy agent explore (optimism).",
 );
 
-/// `run.steps` (continuing tasks).
-pub const RUN_STEPS: Setting = Setting {
-    path: "run.steps",
-    ty: SettingType::Count,
-    sweepable: false,
-    default: "required for continuing tasks",
-    doc: "Steps per run of a continuing task (crawler).",
-    read_by: "only continuing tasks (the crawler) run for steps; episodic tasks use run.episodes",
-};
-/// `run.episodes` (episodic tasks).
-pub const RUN_EPISODES: Setting = Setting {
-    path: "run.episodes",
-    ty: SettingType::Count,
-    sweepable: false,
-    default: "required for episodic tasks",
-    doc: "Episodes per run of an episodic task (all but the crawler).",
-    read_by: "only episodic tasks (all but the crawler) have episodes",
-};
-/// `run.max_episode_steps` (episodic tasks).
-pub const MAX_EPISODE_STEPS: Setting = Setting {
-    path: "run.max_episode_steps",
-    ty: SettingType::Count,
-    sweepable: false,
-    default: "200 (mountain-car, taxi; Gymnasium) / 100, 200 on the 8x8 map (frozen-lake, Gymnasium) / 1000 (two-goal, ours) / 500 (cliff-walking, ours)",
-    doc: "Step limit of an episode: a truncation, which still bootstraps.",
-    read_by: "only episodic tasks (all but the crawler) have episodes",
-};
-/// `run.curve_bin`.
-pub const CURVE_BIN: Setting = Setting {
-    path: "run.curve_bin",
-    ty: SettingType::Count,
-    sweepable: false,
-    default: "100 steps / 1 episode",
-    doc: "Learning-curve bin width.",
-    read_by: "",
-};
+/// The agent's numeric settings, as [`QLambdaParams::validated`] names them.
+const AGENT_NUMBERS: [&Setting; 5] = [&AGENT_ALPHA, &AGENT_GAMMA, &AGENT_LAMBDA, &TRACE_THRESHOLD, &Q_INIT];
 
 /// Every setting a cell reads, in sweep order (earlier settings vary slower
 /// in a sweep): the task's, the exploration's, the agent's, REC's, the
 /// run's length. Each concept's own file declares its settings; this is the
 /// order they are listed in.
 pub fn cell_settings() -> Vec<&'static Setting> {
-    use super::environments::EnvironmentKind;
-    use super::policies::BOLTZMANN_TEMPERATURE;
     let mut all: Vec<&'static Setting> = vec![&ENVIRONMENT_KIND];
     all.extend(EnvironmentKind::all_settings());
-    all.extend([
-        &EXPLORATION_POLICY,
-        &EXPLORATION_CONTROL,
-        &super::controls::EXPLORATION_VALUE,
-        &BOLTZMANN_TEMPERATURE,
-    ]);
+    all.extend([&EXPLORATION_POLICY, &EXPLORATION_CONTROL, &EXPLORATION_VALUE, &BOLTZMANN_TEMPERATURE]);
     all.extend([&AGENT_ALPHA, &AGENT_GAMMA, &AGENT_LAMBDA, &TRACE_THRESHOLD, &ZERO_OTHER_TRACES, &Q_INIT]);
-    all.extend(super::controls::REC_SETTINGS.iter());
+    all.extend(REC_SETTINGS.iter());
     all.extend(PolicyKind::ALL.iter().flat_map(|k| k.decl().rec_settings));
-    all.extend(super::controls::REC_SHARED_SETTINGS);
+    all.extend(REC_SHARED_SETTINGS);
     all.extend(MetaParam::all_settings());
     all
-}
-
-/// The run-length settings of a cell, after the experiment's own `run.runs`
-/// and `run.seed` in the reference.
-pub const HORIZON_SETTINGS: [&Setting; 4] = [&RUN_STEPS, &RUN_EPISODES, &MAX_EPISODE_STEPS, &CURVE_BIN];
-
-/// The largest reward scale a validated cell may have: `|step_reward|`,
-/// `|left_goal_reward|`, `|right_goal_reward|` and `reward_noise_sd` are at
-/// most this. Returns, action values, REC's `ρ − ρ̄` and the variances of the
-/// results over runs then stay hundreds of orders of magnitude inside f64's
-/// range (about 1.8e308), however long the runs; rewards near 1e154 already
-/// overflow a variance.
-pub const MAX_REWARD_SCALE: f64 = 1e100;
-
-/// The most learning-curve points a run may record (steps or episodes over
-/// `curve_bin`): every point is kept for every run being computed.
-pub const MAX_CURVE_POINTS: u64 = 1_000_000;
-
-/// Checks that a reward setting is at most [`MAX_REWARD_SCALE`] in magnitude
-/// (and not negative, if `signed` is false).
-pub(super) fn check_reward_scale(name: &'static str, value: f64, signed: bool) -> Result<(), ParameterError> {
-    let low = if signed { "-1e100" } else { "0" };
-    if value.abs() <= MAX_REWARD_SCALE && (signed || value >= 0.0) {
-        return Ok(());
-    }
-    Err(ParameterError {
-        name,
-        value,
-        allowed: format!("{low} ≤ {name} ≤ 1e100 (larger rewards can overflow returns and their variances)"),
-    })
-}
-
-/// How long a run is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Horizon {
-    /// A continuing task: this many steps.
-    Steps {
-        /// Steps per run.
-        steps: u64,
-    },
-    /// An episodic task: this many episodes of at most `max_steps` steps.
-    Episodes {
-        /// Episodes per run.
-        episodes: u64,
-        /// Step limit of an episode (a truncation, not a terminal state).
-        max_steps: u64,
-    },
 }
 
 /// Everything one cell of an experiment needs: its runs differ only in their
@@ -202,8 +118,9 @@ impl CellSpec {
     ///
     /// # Errors
     /// A missing required setting, a value out of range
-    /// ([`SettingError::Invalid`], naming the setting by its
-    /// [`name`](Setting::name)), or a control the task cannot use.
+    /// ([`SettingError::Invalid`], naming the setting it was read from: a
+    /// policy's own `rec.softmax.theta_min` where the cell sets it), or a
+    /// control the task cannot use.
     pub fn build(environment: EnvironmentSpec, lookup: &dyn Lookup) -> Result<Self, SettingError> {
         let alpha = lookup.required_number(&AGENT_ALPHA)?;
         let agent = QLambdaParams {
@@ -252,67 +169,50 @@ impl CellSpec {
                 });
             }
         }
-        Ok(CellSpec { environment, agent, policy, control, horizon, curve_bin, meta }.validated()?)
+        // Read again where the control read them, only by a REC control:
+        // the reader reports as unused what no cell reads.
+        let rec_settings = match control.rec() {
+            Some(_) => RecSettings::read(kind, lookup),
+            None => RecSettings::SHARED,
+        };
+        CellSpec { environment, agent, policy, control, horizon, curve_bin, meta }.validated_with(&rec_settings)
     }
 
     /// Checks every setting, naming the first that is out of range: those of
     /// the parts, a fixed value in its policy's range (ε ∈ [0, 1], τ and
     /// φ > 0), REC's θ bounds in it too (ε ∈ [0, 1]; |log τ|, |log φ| ≤ 700),
-    /// counts ≥ 1, and at most [`MAX_CURVE_POINTS`] learning-curve points.
-    pub fn validated(self) -> Result<Self, ParameterError> {
+    /// counts ≥ 1, and at most [`MAX_CURVE_POINTS`](super::MAX_CURVE_POINTS)
+    /// learning-curve points.
+    ///
+    /// # Errors
+    /// A [`SettingError::Invalid`] naming the setting of the value (REC's
+    /// θ-space values as `[rec]`'s: a cell written out has no policy section).
+    pub fn validated(self) -> Result<Self, SettingError> {
+        self.validated_with(&RecSettings::SHARED)
+    }
+
+    /// [`validated`](Self::validated), naming REC's values by the settings
+    /// `rec` they were read from.
+    fn validated_with(self, rec: &RecSettings) -> Result<Self, SettingError> {
         let environment = self.environment.validated()?;
-        let agent = self.agent.validated()?;
-        Range::Positive.check("boltzmann_temperature", self.policy.boltzmann_temperature)?;
-        let kind = self.policy.kind;
-        match self.control {
-            ControlSpec::Fixed { value } => {
-                kind.value_range().check("value", value).map_err(|e| kind.explain(e, "the"))?;
-            }
-            ControlSpec::RecLocal(rec)
-            | ControlSpec::RecGlobal(rec)
-            | ControlSpec::RecSegment(super::SegmentParams { rec, .. }) => {
-                let what = match kind.scale() {
-                    ParameterScale::Linear => "θ is the",
-                    ParameterScale::Log => "θ is the log of the",
-                };
-                let theta = kind.theta_range();
-                theta.check("theta_min", rec.bounds.theta_min).map_err(|e| kind.explain(e, what))?;
-                theta.check("theta_max", rec.bounds.theta_max).map_err(|e| kind.explain(e, what))?;
-                rec.validated()?;
-            }
-        }
-        let positive = |name, v: u64| {
-            if v == 0 { Err(ParameterError { name, value: 0.0, allowed: format!("{name} ≥ 1") }) } else { Ok(v) }
-        };
-        match self.horizon {
-            Horizon::Steps { steps } => positive("steps", steps)?,
-            Horizon::Episodes { episodes, max_steps } => {
-                positive("episodes", episodes)?;
-                positive("max_episode_steps", max_steps)?
-            }
-        };
-        positive("curve_bin", self.curve_bin)?;
-        let (length, unit) = match self.horizon {
-            Horizon::Steps { steps } => (steps, "steps"),
-            Horizon::Episodes { episodes, .. } => (episodes, "episodes"),
-        };
-        if length.div_ceil(self.curve_bin) > MAX_CURVE_POINTS {
-            let least = length.div_ceil(MAX_CURVE_POINTS);
-            return Err(ParameterError {
-                name: "curve_bin",
-                value: self.curve_bin as f64,
-                allowed: format!(
-                    "curve_bin ≥ {least}, so that the {length} {unit} make at most {MAX_CURVE_POINTS} curve points"
-                ),
-            });
-        }
+        let agent = self.agent.validated().map_err(|e| SettingError::invalid_in(AGENT_NUMBERS, e))?;
+        Range::Positive
+            .check(BOLTZMANN_TEMPERATURE.name(), self.policy.boltzmann_temperature)
+            .map_err(|e| SettingError::invalid(&BOLTZMANN_TEMPERATURE, e))?;
+        let control = self.control.validated(self.policy.kind, rec)?;
+        let horizon = self.horizon.validated(self.curve_bin)?;
         let meta = self.meta.validated()?;
-        Ok(Self { environment, agent, meta, ..self })
+        Ok(Self { environment, agent, control, horizon, meta, ..self })
+    }
+
+    /// The cell's learner.
+    pub fn learner(&self) -> LearnerSpec {
+        LearnerSpec { agent: self.agent, policy: self.policy, control: self.control, meta: self.meta }
     }
 
     /// Whether the cell uses a setting added beyond the paper's — a learned
     /// λ or α, REC-segment, the normalized advantage or ρ without γ — and so
-    /// records the [extended](super::MetricNames::extended) metrics.
+    /// records the [extended](MetricNames::extended) metrics.
     pub fn is_extended(&self) -> bool {
         let rec_extended = |rec: &crate::control::RecParams| !rec.advantage.is_raw() || !rec.rho.is_discounted();
         !self.meta.is_fixed()
@@ -332,6 +232,22 @@ impl CellSpec {
     /// canonical JSON of the spec). Runs are seeded from it, so a cell gives
     /// the same numbers in any sweep that contains it, in any position.
     pub fn key(&self) -> u64 {
-        super::fnv1a(&serde_json::to_vec(self).expect("a CellSpec always serialises"))
+        fnv1a(&serde_json::to_vec(self).expect("a CellSpec always serialises"))
     }
+}
+
+/// The metrics `cell` records ([extended](MetricNames::extended) if it
+/// uses a setting added beyond the paper's: [`CellSpec::is_extended`]).
+pub fn metric_names(cell: &CellSpec) -> MetricNames {
+    let names = match cell.horizon {
+        Horizon::Steps { .. } => MetricNames::continuing(),
+        Horizon::Episodes { .. } => MetricNames::episodic(cell.environment.decl().goal_names),
+    };
+    if cell.is_extended() { names.extended() } else { names }
+}
+
+/// FNV-1a, the stable 64-bit hash behind cell keys and configuration hashes:
+/// the same bytes give the same key on every platform and in every version.
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &byte| (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3))
 }

@@ -172,11 +172,6 @@ pub(super) fn column_name(path: &str) -> String {
     }
 }
 
-/// The dotted path of a library parameter name (`lambda` ↦ `agent.lambda`).
-pub(super) fn path_of(keys: &[&'static Setting], name: &str) -> String {
-    keys.iter().find(|k| k.name() == name).map_or_else(|| name.to_string(), |k| k.path.to_string())
-}
-
 /// What a missing setting is, from the schema: `: required (Discount γ ∈ (0, 1])`.
 pub(super) fn missing_hint(keys: &[&'static Setting], path: &str) -> String {
     find(keys, path).map_or_else(String::new, |k| format!(": {} ({})", k.default, k.doc.trim_end_matches('.')))

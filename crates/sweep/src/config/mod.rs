@@ -277,7 +277,7 @@ impl Experiment {
         let seed = single(&SEED).map_or(Ok(keys::DEFAULT_SEED), |v| keys::as_u64(SEED.path, v))?;
         let columns = Self::columns(&axes);
         let used = RefCell::new(BTreeSet::new());
-        let cells = Self::cells(&schema, &axes, &columns, registry, &used)?;
+        let cells = Self::cells(&axes, &columns, registry, &used)?;
         for setting in [&NAME, &RUNS, &SEED] {
             used.borrow_mut().insert(setting.path);
         }
@@ -339,7 +339,6 @@ impl Experiment {
     /// Step 4: one cell per combination of the axes' values (the last axis
     /// varying fastest), each built from the declarations.
     fn cells<'a>(
-        schema: &[&'static Setting],
         axes: &'a Axes,
         columns: &[&'static Setting],
         registry: &Registry,
@@ -361,7 +360,7 @@ impl Experiment {
         for combination in sweep::product(&lengths) {
             let values: Vec<(&'static Setting, &Value)> =
                 axes.iter().zip(&combination).map(|((setting, axis), &i)| (*setting, &axis.values[i])).collect();
-            let resolved = Resolved { schema, values: &values, swept: &swept, used };
+            let resolved = Resolved { values: &values, swept: &swept, used };
             let spec = resolved.cell(registry)?;
             let labels = columns
                 .iter()
@@ -424,7 +423,6 @@ fn flatten<'a>(
 /// concepts' builders. Records which settings they read, so settings that
 /// no cell reads can be reported.
 struct Resolved<'a> {
-    schema: &'a [&'static Setting],
     values: &'a [(&'static Setting, &'a Value)],
     /// The swept settings, which tell one cell from another in messages.
     swept: &'a [&'static Setting],
@@ -460,14 +458,13 @@ impl Resolved<'_> {
     /// Turns a builder's error into one that names the configuration key
     /// and, in a sweep, the cell.
     fn locate(&self, e: SettingError) -> ConfigError {
-        let e = match e {
+        let (key, error) = match e {
             SettingError::Missing(setting) => return ConfigError::Missing { key: setting.path.into() },
             SettingError::Conflict { setting, value, allowed } => {
                 return ConfigError::Invalid { key: setting.path.into(), value, allowed };
             }
-            SettingError::Invalid(e) => e,
+            SettingError::Invalid { setting, error } => (setting.path, error),
         };
-        let key = keys::path_of(self.schema, e.name);
         let cell: Vec<String> = self
             .swept
             .iter()
@@ -475,10 +472,13 @@ impl Resolved<'_> {
                 format!("{} = {}", keys::column_name(s.path), keys::value_text(self.value(s.path).expect("swept")))
             })
             .collect();
-        let allowed =
-            if cell.is_empty() { e.allowed } else { format!("{} (in the cell {})", e.allowed, cell.join(", ")) };
+        let allowed = if cell.is_empty() {
+            error.allowed
+        } else {
+            format!("{} (in the cell {})", error.allowed, cell.join(", "))
+        };
         // As the user wrote it where the file sets it (`bins = [a, b]`), else the default's value.
-        let value = self.value(&key).map_or_else(|| keys::number_text(e.value), keys::value_text);
-        ConfigError::Invalid { key, value, allowed }
+        let value = self.value(key).map_or_else(|| keys::number_text(error.value), keys::value_text);
+        ConfigError::Invalid { key: key.into(), value, allowed }
     }
 }

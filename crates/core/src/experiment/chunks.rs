@@ -1,0 +1,189 @@
+//! A cell's runs in fixed chunks of [`CHUNK_RUNS`] runs: the chunks run in
+//! parallel (rayon), each folds its runs into its statistics in run order,
+//! and the chunks are merged in chunk order. The grouping never depends on
+//! the thread count, so neither do the bits of any result.
+
+use std::ops::Range;
+
+use rayon::prelude::*;
+
+use super::environments::{EnvironmentSpec, EnvironmentVisitor};
+use super::job::{Job, RunObserver};
+use super::numerical::{NumericalError, stats_finite};
+use super::record::CellStats;
+use super::spec::{CellSpec, metric_names};
+use crate::env::Environment;
+use crate::stats::{RunningStats, T_975_MAX};
+
+/// Runs per chunk: the unit of parallel work and of merging.
+pub const CHUNK_RUNS: u64 = 8;
+
+/// The statistics of runs `runs` of `cell`, in an experiment seeded `seed`.
+///
+/// `on_run_done` is called after each run (from any thread), for progress.
+///
+/// `cell` must be [validated](CellSpec::validated). A run whose learned
+/// numbers or rewards stop being finite, or statistics over the runs that
+/// overflow, give a [`NumericalError`], never non-finite numbers in `Ok`.
+///
+/// ```
+/// use rec_lambda::agent::QLambdaParams;
+/// use rec_lambda::control::RecParams;
+/// use rec_lambda::experiment::*;
+/// use rec_lambda::policy::ParameterScale;
+///
+/// let cell = CellSpec {
+///     environment: EnvironmentSpec::Crawler { reward_noise_sd: 1.0 },
+///     agent: QLambdaParams::new(1.0, 0.95, 0.9)?,
+///     policy: PolicySpec::new(PolicyKind::Egreedy),
+///     control: ControlSpec::RecLocal(RecParams::defaults(ParameterScale::Linear, 1.0)),
+///     horizon: Horizon::Steps { steps: 5000 },
+///     curve_bin: 100,
+///     meta: MetaSpec::default(),
+/// };
+/// let stats = run_cell(&cell, 1, 0..16, &|_| {})?;
+/// assert_eq!(stats.runs(), 16);
+/// assert_eq!(stats.curve.len(), 50); // 5000 steps in bins of 100
+/// assert!(stats.summary[0].mean() > 0.5); // average reward per step (random: 0)
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn run_cell(
+    cell: &CellSpec,
+    seed: u64,
+    runs: Range<u64>,
+    on_run_done: &(dyn Fn(u64) + Sync),
+) -> Result<CellStats, NumericalError> {
+    let chunks: Vec<Range<u64>> =
+        runs.clone().step_by(CHUNK_RUNS as usize).map(|start| start..(start + CHUNK_RUNS).min(runs.end)).collect();
+    fold(run_ranges(cell, seed, &chunks, on_run_done, None)?, runs)
+        .map(|total| total.unwrap_or_else(|| CellStats::new(&metric_names(cell), cell.horizon.bins(cell.curve_bin), 0)))
+}
+
+/// The statistics of chunks `chunks` of a cell with `runs` runs, one
+/// [`CellStats`] per chunk (chunk `k` is runs `k·CHUNK_RUNS ..`), unmerged:
+/// the unit that shards and resumed sweeps store. [`fold`] merges them.
+pub fn run_chunks(
+    cell: &CellSpec,
+    seed: u64,
+    runs: u64,
+    chunks: Range<usize>,
+    on_run_done: &(dyn Fn(u64) + Sync),
+) -> Result<Vec<CellStats>, NumericalError> {
+    let ranges: Vec<Range<u64>> =
+        chunks.map(|k| (k as u64 * CHUNK_RUNS)..((k as u64 + 1) * CHUNK_RUNS).min(runs)).collect();
+    run_ranges(cell, seed, &ranges, on_run_done, None)
+}
+
+/// [`run_chunks`], also calling `on_agent(run, agent)` once at the end of
+/// every run that finished with finite numbers, before `on_run_done(run)`,
+/// from the thread that ran it (so in no particular order across chunks).
+///
+/// The observer is called once per run, never inside the step loop, which
+/// stays monomorphised; the statistics, and every random draw, are those of
+/// [`run_chunks`] bit for bit.
+///
+/// ```
+/// use std::sync::Mutex;
+/// use rec_lambda::agent::QLambdaParams;
+/// use rec_lambda::control::RecParams;
+/// use rec_lambda::experiment::*;
+/// use rec_lambda::policy::ParameterScale;
+///
+/// let cell = CellSpec {
+///     environment: EnvironmentSpec::Crawler { reward_noise_sd: 1.0 },
+///     agent: QLambdaParams::new(1.0, 0.95, 0.9)?,
+///     policy: PolicySpec::new(PolicyKind::Egreedy),
+///     control: ControlSpec::RecLocal(RecParams::defaults(ParameterScale::Linear, 1.0)),
+///     horizon: Horizon::Steps { steps: 500 },
+///     curve_bin: 100,
+///     meta: MetaSpec::default(),
+/// };
+/// let tables = Mutex::new(Vec::new());
+/// let observed = run_chunks_observed(&cell, 1, 10, 0..2, &|_| {}, &|run, agent| {
+///     tables.lock().unwrap().push((run, agent.table().to_vec()));
+/// })?;
+/// assert_eq!(observed, run_chunks(&cell, 1, 10, 0..2, &|_| {})?);
+/// assert_eq!(tables.into_inner().unwrap().len(), 10); // chunks 0 and 1: runs 0..8 and 8..10
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn run_chunks_observed(
+    cell: &CellSpec,
+    seed: u64,
+    runs: u64,
+    chunks: Range<usize>,
+    on_run_done: &(dyn Fn(u64) + Sync),
+    on_agent: RunObserver<'_>,
+) -> Result<Vec<CellStats>, NumericalError> {
+    let ranges: Vec<Range<u64>> =
+        chunks.map(|k| (k as u64 * CHUNK_RUNS)..((k as u64 + 1) * CHUNK_RUNS).min(runs)).collect();
+    run_ranges(cell, seed, &ranges, on_run_done, Some(on_agent))
+}
+
+/// Runs each range of runs as one chunk, in parallel; results in range order.
+fn run_ranges(
+    cell: &CellSpec,
+    seed: u64,
+    ranges: &[Range<u64>],
+    on_run_done: &(dyn Fn(u64) + Sync),
+    on_agent: Option<RunObserver<'_>>,
+) -> Result<Vec<CellStats>, NumericalError> {
+    let key = cell.key();
+    let names = &metric_names(cell);
+    let goals = cell.environment.decl().goal_names.len();
+    ranges
+        .par_iter()
+        .map(|runs| {
+            let job = Job {
+                learner: cell.learner(),
+                horizon: cell.horizon,
+                curve_bin: cell.curve_bin,
+                seed,
+                key,
+                runs: runs.clone(),
+                names,
+                goals,
+                on_run_done,
+                on_agent,
+            };
+            match &cell.environment {
+                EnvironmentSpec::Custom(custom) => (custom.entry.run)(&job, &custom.values),
+                builtin => builtin.with_env(OnEnvironment(&job)),
+            }
+        })
+        .collect()
+}
+
+/// Runs a job on the built-in task [`EnvironmentSpec::with_env`] builds.
+struct OnEnvironment<'a>(&'a Job<'a>);
+
+impl EnvironmentVisitor for OnEnvironment<'_> {
+    type Output = Result<CellStats, NumericalError>;
+    fn visit<E: Environment + Clone + Send + Sync>(self, env: E) -> Self::Output {
+        self.0.on_env(env)
+    }
+}
+
+/// Merges chunk statistics in the order given (always the chunk order, so
+/// the sums are the same whichever thread or machine computed a chunk), and
+/// checks that the totals over `runs` are finite. `None` for no chunks.
+pub fn fold(
+    chunks: impl IntoIterator<Item = CellStats>,
+    runs: Range<u64>,
+) -> Result<Option<CellStats>, NumericalError> {
+    let mut chunks = chunks.into_iter();
+    let Some(mut total) = chunks.next() else { return Ok(None) };
+    for chunk in chunks {
+        total.merge(&chunk);
+    }
+    // Merging can overflow what each chunk kept finite; the 95% interval is
+    // what the summary reports besides mean and standard error, and it lies
+    // within mean ± T_975_MAX·sem whatever the number of runs.
+    let ci_finite = |m: &RunningStats| {
+        let half = T_975_MAX * m.sem();
+        m.count() < 2 || ((m.mean() - half).is_finite() && (m.mean() + half).is_finite())
+    };
+    if !(stats_finite(&total) && total.summary.iter().all(ci_finite)) {
+        return Err(NumericalError { runs, what: "statistics over runs (a mean, variance or confidence interval)" });
+    }
+    Ok(Some(total))
+}
