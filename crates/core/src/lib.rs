@@ -13,15 +13,16 @@
 //!
 //! | module | job |
 //! |---|---|
-//! | [`env`](mod@env) | [`Environment`](env::Environment): a tabular task (states and actions as indices); the crawling robot, the mountain cars and the state encoder that makes them tabular |
+//! | [`env`](mod@env) | [`Environment`](env::Environment): a tabular task (states and actions as indices); the crawling robot, the mountain cars (Gymnasium's and the two-goal car) and the grid encoder that makes them tabular; [`TabularModel`](env::TabularModel), a finite MDP as a table, and Gymnasium's toy-text tasks on it (frozen lake, cliff walking, taxi) |
 //! | [`agent`] | [`QLambda`](agent::QLambda): action values and the sparse trace list, Algorithm 1 lines 14-31 |
 //! | [`policy`] | [`Policy`](policy::Policy): ε-Greedy, Softmax, Max-Boltzmann, VDBE-Softmax |
-//! | [`control`] | [`ParameterControl`](control::ParameterControl): fixed, REC-local, REC-global, on the policy-agnostic [`GaussianReinforce`](control::GaussianReinforce) |
+//! | [`control`] | [`ParameterControl`](control::ParameterControl): who sets a learnable parameter (the exploration parameter, λ or α): fixed, REC-local, REC-global, REC-segment, on the policy-agnostic [`GaussianReinforce`](control::GaussianReinforce); [`SlotControl`](control::SlotControl), any of them chosen at run time |
 //! | [`run`] | [`Learner`](run::Learner): one agent-environment loop, or one step at a time (`act`, `learn`); a control per learnable parameter (exploration, λ, α); the per-run generator |
-//! | [`experiment`] | cells of resolved settings, run in parallel, reproducibly |
+//! | [`experiment`] | every concept declared once with its builder; cells of resolved settings, run in parallel, reproducibly; the registry of a program's own tasks |
 //! | [`stats`] | mean, standard error and 95% interval over runs |
-//! | [`settings`] | every setting declared once: path, type, default, docs; what experiment files and the reference read |
-//! | [`math`] | `exp` and `cos` with the same bits on every CPU |
+//! | [`settings`] | every setting declared once: path, type, default, docs; what experiment files and the reference read, and the errors that name them |
+//! | [`math`] | `exp`, `ln` and `cos` with the same bits on every CPU |
+//! | [`normal`] | the standard normal draws (the noisy robot, REC) with the same bits on every CPU, from [`math`]'s `exp` and `ln` |
 //!
 //! This crate knows nothing about files. The front end is in crates of its
 //! own, which the `rec-lambda` binary uses (its subcommands live in
