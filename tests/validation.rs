@@ -322,6 +322,36 @@ fn rec_theta_bounds_outside_the_policys_range_are_refused() {
     );
 }
 
+/// A policy's own section (`[rec.softmax]`) overrides `[rec]` for its
+/// cells; a bad value there is named by its own key, with the value and
+/// what is allowed, in every cell of a mixed sweep that reads it.
+#[test]
+fn a_bad_value_in_a_policys_rec_section_names_that_section() {
+    let softmax = r#"
+[exploration]
+policy = "softmax"
+control = "rec-local"
+[rec.softmax]
+theta_min = -800
+"#;
+    let text = CRAWLER.replace("[exploration]\npolicy = \"egreedy\"\ncontrol = \"rec-local\"\n", softmax);
+    assert_eq!(
+        error(&text, &[]),
+        "`rec.softmax.theta_min` = -800 is not allowed: use -700 ≤ theta_min ≤ 700 (θ is the log of the τ of softmax)"
+    );
+    let message = error(CRAWLER, &["exploration.policy=[egreedy, softmax]", "rec.softmax.theta_min=-800"]);
+    assert_eq!(
+        message,
+        "`rec.softmax.theta_min` = -800 is not allowed: use -700 ≤ theta_min ≤ 700 (θ is the log of the τ of softmax) \
+         (in the cell policy = \"softmax\")"
+    );
+    assert_refused(
+        CRAWLER,
+        &["exploration.policy=softmax", "rec.softmax.mu_init=9"],
+        &["`rec.softmax.mu_init` = 9 ", "-5 ≤ mu_init ≤ 5"],
+    );
+}
+
 #[test]
 fn zero_runs_are_refused() {
     assert_refused(CRAWLER, &["run.runs=0"], &["`run.runs` = 0 ", "use an integer ≥ 1"]);
@@ -478,6 +508,13 @@ fn the_binary_refuses_bad_settings_and_writes_nothing() {
         &["environment.right_goal_reward", "1e100"],
     );
     assert_binary_refuses(CRAWLER, &["run.runs=0"], &["run.runs", "an integer ≥ 1"]);
+    assert_binary_refuses(
+        CRAWLER,
+        &["exploration.policy=softmax", "rec.softmax.theta_min=-800"],
+        &[
+            "`rec.softmax.theta_min` = -800 is not allowed: use -700 ≤ theta_min ≤ 700 (θ is the log of the τ of softmax)",
+        ],
+    );
 }
 
 #[test]
