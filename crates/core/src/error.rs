@@ -4,8 +4,11 @@
 
 /// A parameter value outside the range its equation allows.
 ///
-/// `name` is the configuration key the value comes from (e.g. `lambda`), so a
-/// front end can point the user at the setting to fix. Constructors report
+/// `name` is the parameter's name in its part (e.g. `lambda`), which is also
+/// the last component of the setting it is read from; a builder that reads
+/// the setting wraps the error in a
+/// [`SettingError::Invalid`](crate::settings::SettingError::Invalid) naming
+/// the declared setting itself (`agent.lambda`). Constructors report
 /// impossible sizes with it too (`num_states`, `num_actions`).
 ///
 /// ```

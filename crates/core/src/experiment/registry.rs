@@ -11,10 +11,14 @@ use super::numerical::NumericalError;
 use super::record::CellStats;
 use crate::settings::{Lookup, Setting, SettingError, Values};
 
+/// Task `G`'s [`ChunkRunner`](super::job::ChunkRunner): builds it and runs
+/// the chunk on it, the step loop compiled for `G`.
 fn run_custom<G: CustomEnvironment>(job: &Job<'_>, values: &Values) -> Result<CellStats, NumericalError> {
     job.on_env(G::build(values).expect("the cell's settings were checked when it was built"))
 }
 
+/// Builds task `G` from a cell's settings, to check them, and returns its
+/// numbers of states and actions.
 fn check_custom<G: CustomEnvironment>(values: &Values) -> Result<(usize, usize), SettingError> {
     let env = G::build(values)?;
     // The metrics are named from the declaration and recorded from the
