@@ -407,6 +407,30 @@ fn plot_names_a_missing_or_unfinished_directory_once() {
     assert!(!sh1.join("figures").exists());
 }
 
+/// `run` writes tables only; its last line is the command that draws them,
+/// and that command works. A shard, which cannot be drawn before `merge`,
+/// prints no such line.
+#[test]
+fn run_prints_the_command_that_draws_its_figures() {
+    let dir = TempDir::new().unwrap();
+    let file = write_experiment(&dir, TINY);
+    let out = dir.path().join("out");
+    let output = rec_lambda().args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]).assert().success();
+    let stdout = String::from_utf8(output.get_output().stdout.clone()).unwrap();
+    let last = stdout.lines().last().unwrap();
+    assert_eq!(last, format!("figures: rec-lambda plot {}", out.display()));
+    let plot: Vec<&str> = last.strip_prefix("figures: rec-lambda ").unwrap().split(' ').collect();
+    rec_lambda().args(&plot).assert().success();
+    assert!(out.join("figures").join("mean-vs-lambda.png").exists());
+
+    let shard = dir.path().join("shard");
+    rec_lambda()
+        .args(["run", file.to_str().unwrap(), "--shard", "1/2", "--out", shard.to_str().unwrap()])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("figures:").not());
+}
+
 #[test]
 fn counts_of_one_are_singular() {
     let dir = TempDir::new().unwrap();

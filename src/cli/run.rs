@@ -1,7 +1,8 @@
 //! `rec-lambda run`: an experiment file in, result files out.
 //!
 //! The work is [`rec_lambda_sweep::driver::run`]'s; this module reads the
-//! arguments, draws the progress bar and prints the summary line.
+//! arguments, draws the progress bar and prints the summary line and the
+//! command that draws the figures.
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -85,7 +86,7 @@ pub fn parse(text: &str, origin: &str, runs: Option<u64>, seed: Option<u64>, set
     Experiment::from_toml(text, &overrides).with_context(|| origin.to_string())
 }
 
-/// Runs every cell and writes the results.
+/// Runs every cell, writes the results and prints how to plot them.
 pub fn run(args: &RunArgs) -> Result<()> {
     let experiment = load(&args.file, args.runs, args.seed, &args.overrides)?;
     let threads = thread_count(args.threads)?;
@@ -93,6 +94,11 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let mut options = RunOptions::new(&out).threads(threads).force(args.force).save_q(args.save_q);
     options.shard = args.shard;
     execute_options(&experiment, &options)?;
+    // `run` writes tables only; say how to see them. A shard's directory
+    // cannot be plotted until it is merged, and its line says so already.
+    if args.shard.is_none() {
+        println!("figures: rec-lambda plot {}", out.display());
+    }
     Ok(())
 }
 
