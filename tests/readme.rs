@@ -1,46 +1,128 @@
-//! The README stays true: its configuration reference is `rec-lambda keys`,
-//! every command of its `console` blocks prints what the block quotes, and
-//! what it quotes from the reproduction reports in `docs/` is what they say.
+//! The documents stay true. The README is the front door and `docs/` holds
+//! the topics; across all of them (every `*.md` of the repository's root,
+//! `docs/` and `rec-lambda-py/`):
+//! - the configuration reference in `docs/CONFIG.md` is `rec-lambda keys`;
+//! - every command of every `console` block prints what the block quotes;
+//! - what they quote from the reproduction reports is what the reports say,
+//!   and the README's speed table is `docs/PERFORMANCE.md`'s;
+//! - the Python quick start is the same in the README and the package's page;
+//! - every relative link reaches a file, and every `#anchor` a heading.
 
 mod common;
 use common::rec_lambda;
 
 use std::fs;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-const README: &str = include_str!("../README.md");
-const FIG2_REPORT: &str = include_str!("../docs/fig2-report.md");
-const FIG3_REPORT: &str = include_str!("../docs/fig3-report.md");
+/// A Markdown document of the repository.
+struct Doc {
+    /// Its path from the repository's root, e.g. `docs/CONFIG.md`.
+    path: PathBuf,
+    text: String,
+}
+
+impl Doc {
+    /// The document at `path` (from the repository's root).
+    fn read(path: impl Into<PathBuf>) -> Self {
+        let path = path.into();
+        let text = fs::read_to_string(repository().join(&path)).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        Self { path, text }
+    }
+
+    /// The text as prose: every run of whitespace one space, so that a
+    /// quoted sentence may be wrapped anywhere.
+    fn prose(&self) -> String {
+        self.text.split_whitespace().collect::<Vec<_>>().join(" ")
+    }
+
+    /// The lines outside fenced code blocks, with their line numbers.
+    fn lines_outside_code(&self) -> Vec<(usize, &str)> {
+        let mut in_code = false;
+        let mut lines = Vec::new();
+        for (number, line) in self.text.lines().enumerate() {
+            if line.starts_with("```") {
+                in_code = !in_code;
+            } else if !in_code {
+                lines.push((number + 1, line));
+            }
+        }
+        lines
+    }
+
+    /// The contents of the fenced blocks of `language` (```` ```python ````),
+    /// in order.
+    fn code_blocks(&self, language: &str) -> Vec<String> {
+        let (mut blocks, mut current): (Vec<String>, Option<String>) = (Vec::new(), None);
+        for line in self.text.lines() {
+            match current.as_mut() {
+                None if line == format!("```{language}") => current = Some(String::new()),
+                Some(_) if line.starts_with("```") => blocks.extend(current.take()),
+                Some(block) => *block += &format!("{line}\n"),
+                None => {}
+            }
+        }
+        blocks
+    }
+}
+
+fn repository() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Every document: the `*.md` files of the root, `docs/` and
+/// `rec-lambda-py/`, README.md first.
+fn docs() -> Vec<Doc> {
+    let mut paths = Vec::new();
+    for dir in ["", "docs", "rec-lambda-py"] {
+        for entry in fs::read_dir(repository().join(dir)).unwrap() {
+            let name = entry.unwrap().file_name();
+            if name.to_string_lossy().ends_with(".md") {
+                paths.push(Path::new(dir).join(name));
+            }
+        }
+    }
+    paths.sort_by_key(|path| (path != Path::new("README.md"), path.clone()));
+    paths.into_iter().map(Doc::read).collect()
+}
+
+fn doc(path: &str) -> Doc {
+    Doc::read(path)
+}
+
+/// Panics unless some document says `quoted` (as prose: wrapped anywhere).
+fn assert_quoted(docs: &[Doc], quoted: &str) {
+    assert!(docs.iter().any(|doc| doc.prose().contains(quoted)), "no document says: {quoted}");
+}
 
 #[test]
-fn the_readme_documents_every_setting() {
+fn the_configuration_reference_documents_every_setting() {
+    let config = doc("docs/CONFIG.md");
     for key in rec_lambda_sweep::config::KEYS.iter() {
         assert!(
-            README.contains(&format!("| `{}` |", key.path)),
-            "README lacks `{}`: paste `rec-lambda keys`",
+            config.text.contains(&format!("| `{}` |", key.path)),
+            "docs/CONFIG.md lacks `{}`: paste `rec-lambda keys`",
             key.path
         );
     }
     assert!(
-        README.contains(&rec_lambda_sweep::config::reference_markdown()),
-        "README's reference is stale: paste `rec-lambda keys`"
+        config.text.contains(&rec_lambda_sweep::config::reference_markdown()),
+        "docs/CONFIG.md's reference is stale: paste `rec-lambda keys`"
     );
 }
 
-/// The `$ command` lines of the README's ```` ```console ```` blocks, each
-/// with the lines the README shows under it.
-fn sessions() -> Vec<(String, Vec<String>)> {
+/// The `$ command` lines of a document's ```` ```console ```` blocks, each
+/// with the lines the document shows under it.
+fn sessions(doc: &Doc) -> Vec<(String, Vec<String>)> {
     let mut sessions: Vec<(String, Vec<String>)> = Vec::new();
-    let mut in_console = false;
-    for line in README.lines() {
-        if line == "```console" {
-            in_console = true;
-        } else if in_console && line.starts_with("```") {
-            in_console = false;
-        } else if in_console {
+    for block in doc.code_blocks("console") {
+        for line in block.lines() {
             match line.strip_prefix("$ ") {
                 Some(command) => sessions.push((command.into(), Vec::new())),
-                None => sessions.last_mut().expect("a console block starts with `$ `").1.push(line.into()),
+                None => sessions
+                    .last_mut()
+                    .unwrap_or_else(|| panic!("{}: a console block starts with `$ `", doc.path.display()))
+                    .1
+                    .push(line.into()),
             }
         }
     }
@@ -60,7 +142,7 @@ fn output_of(command: &str, tmp: &Path) -> String {
         ["cat", file] => return fs::read_to_string(file).unwrap_or_else(|e| panic!("{command}: {e}")),
         _ => panic!("{command}: not a command this test knows how to run"),
     };
-    let output = rec_lambda().current_dir(env!("CARGO_MANIFEST_DIR")).args(args).output().unwrap();
+    let output = rec_lambda().current_dir(repository()).args(args).output().unwrap();
     assert!(output.status.success(), "{command}: {}", String::from_utf8_lossy(&output.stderr));
     String::from_utf8(output.stdout).unwrap().replace(&tmp_text, "/tmp")
 }
@@ -75,60 +157,78 @@ fn steady(line: &str) -> String {
 }
 
 #[test]
-fn every_console_command_prints_what_the_readme_quotes() {
-    let sessions = sessions();
-    assert!(sessions.len() >= 3, "the worked example and the trace are console blocks");
+fn every_console_command_prints_what_the_documents_quote() {
     let tmp = tempfile::tempdir().unwrap();
-    for (command, quoted) in &sessions {
-        let printed: Vec<String> = output_of(command, tmp.path()).lines().map(steady).collect();
-        let quoted: Vec<String> = quoted.iter().map(|l| steady(l)).collect();
-        assert_eq!(printed, quoted, "`{command}` prints something else than README.md shows: update README.md");
+    let mut commands = 0;
+    for doc in docs() {
+        for (command, quoted) in sessions(&doc) {
+            let printed: Vec<String> = output_of(&command, tmp.path()).lines().map(steady).collect();
+            let quoted: Vec<String> = quoted.iter().map(|l| steady(l)).collect();
+            let path = doc.path.display();
+            assert_eq!(printed, quoted, "`{command}` prints something else than {path} shows: update {path}");
+            commands += 1;
+        }
     }
+    assert!(commands >= 4, "the worked example (run, cat), `trace` and `model` are console blocks");
 }
 
-/// The verdict rows (`| claim | **verdict** |`) of a report's or the README's table.
+/// The verdict rows (`| claim | **agrees** |`) of a report's or a document's table.
 fn verdict_rows(text: &str) -> Vec<&str> {
-    text.lines().filter(|l| l.starts_with("| ") && l.ends_with("** |")).collect()
+    let verdicts = ["| **agrees** |", "| **disagrees** |", "| **not resolved** |"];
+    text.lines().filter(|l| l.starts_with("| ") && verdicts.iter().any(|v| l.ends_with(v))).collect()
 }
 
-/// The number after `before` in `text` (up to the next space).
+/// The number after `before` in `text` (up to the next space, comma or parenthesis).
 fn number_after<'a>(text: &'a str, before: &str) -> &'a str {
     let start = text.find(before).unwrap_or_else(|| panic!("no `{before}`")) + before.len();
-    text[start..].split([' ', ',']).next().unwrap()
-}
-
-/// The README as prose: every run of whitespace one space, so that a quoted
-/// sentence may be wrapped anywhere.
-fn prose() -> String {
-    README.split_whitespace().collect::<Vec<_>>().join(" ")
+    text[start..].split([' ', ',', ')']).next().unwrap()
 }
 
 #[test]
-fn what_the_readme_quotes_from_the_reports_is_what_they_say() {
-    let readme = prose();
-    let mut reports = verdict_rows(FIG2_REPORT);
-    reports.extend(verdict_rows(FIG3_REPORT));
-    assert_eq!(verdict_rows(README), reports, "README's verdict table is not the reports': copy it from docs/");
+fn what_the_documents_quote_from_the_reports_is_what_they_say() {
+    let docs = docs();
+    let (fig2, fig3) = (doc("docs/fig2-report.md").text, doc("docs/fig3-report.md").text);
+    let mut reports = verdict_rows(&fig2);
+    reports.extend(verdict_rows(&fig3));
+    assert_eq!(verdict_rows(&docs[0].text), reports, "README's verdict table is not the reports': copy it from docs/");
+    let is_report = |doc: &&Doc| doc.path.to_string_lossy().ends_with("-report.md");
+    for doc in docs.iter().filter(|doc| !is_report(doc)) {
+        let rows = verdict_rows(&doc.text);
+        assert!(rows.is_empty() || rows == reports, "{}'s verdict table is not the reports'", doc.path.display());
+    }
 
     // REC against the best fixed value: "Of 24 (policy, α, λ) settings, …, loses in 24".
     let beaten =
         |report: &str| (number_after(report, "loses in ").to_string(), number_after(report, "\nOf ").to_string());
-    let (robot, car) = (beaten(FIG2_REPORT), beaten(FIG3_REPORT));
-    let quoted = format!(
-        "the best fixed value beats REC in {} of {} robot settings and {} of {} mountain-car settings",
-        robot.0, robot.1, car.0, car.1
+    let (robot, car) = (beaten(&fig2), beaten(&fig3));
+    assert_quoted(
+        &docs,
+        &format!(
+            "the best fixed value beats REC in {} of {} robot settings and {} of {} mountain-car settings",
+            robot.0, robot.1, car.0, car.1
+        ),
     );
-    assert!(readme.contains(&quoted), "README should say: {quoted}");
+
+    // The README's table of REC against the grid's best, median and worst value.
+    for (row, wins, loses) in [
+        ("best value, chosen in hindsight", "chosen in hindsight in ", "loses in "),
+        ("median value", "median value of the grid in ", "loses to it in "),
+        ("worst value", "the worst value in ", "loses in "),
+    ] {
+        let outcomes = |report: &str| grid_outcomes(report, wins, loses);
+        let quoted = format!("| {row} | {} | {} |", outcomes(&fig2), outcomes(&fig3));
+        assert!(docs[0].text.contains(&quoted), "README should have the row: {quoted}");
+    }
 
     // The time of the paper's experiments, as the reports give it.
     let took = |report: &str| number_after(report, "the REC experiment took ").to_string();
-    let quoted = format!("of which the paper's experiments took {} s and {} s", took(FIG2_REPORT), took(FIG3_REPORT));
-    assert!(readme.contains(&quoted), "README should say: {quoted}");
-    let quoted = format!("840 M agent steps) takes {} s on", took(FIG2_REPORT));
-    assert!(readme.contains(&quoted), "README should say: {quoted}");
+    assert_quoted(&docs, &format!("the paper's experiments took {} s and {} s", took(&fig2), took(&fig3)));
+    assert_quoted(&docs, &format!("840 M agent steps) takes {} s on", took(&fig2)));
+    let meta = doc("docs/meta-report.md").text;
+    assert_quoted(&docs, &format!("The full run took {} s", number_after(&meta, "this invocation took ")));
 
     // The left-goal rates of ε-Greedy at λ = 0, 0.9 and 1, to two digits.
-    let row = FIG3_REPORT
+    let row = fig3
         .lines()
         .skip_while(|l| !l.starts_with("**left-goal rate"))
         .find(|l| l.starts_with("| egreedy |"))
@@ -136,23 +236,138 @@ fn what_the_readme_quotes_from_the_reports_is_what_they_say() {
     let rates: Vec<f64> =
         row.split(" | ").skip(1).map(|cell| cell.split(' ').next().unwrap().parse().unwrap()).collect();
     let (first, at_09, last) = (rates[0], rates[rates.len() - 2], rates[rates.len() - 1]);
-    let quoted = format!("(e.g. ε-Greedy {first:.2} → {at_09:.2}), then falls at λ = 1 ({last:.2})");
-    assert!(readme.contains(&quoted), "README should say: {quoted}");
+    assert_quoted(&docs, &format!("(e.g. ε-Greedy {first:.2} → {at_09:.2}), then falls at λ = 1 ({last:.2})"));
 }
 
-/// `x` to `decimals` decimals, with the README's minus sign.
+/// REC against one value of the fixed grid, "wins / within noise / loses",
+/// from a report's sentence "Of 24 … settings, REC beats the best fixed
+/// value chosen in hindsight in 0, loses in 24, and is within noise in 0
+/// …: REC beats the median value of the grid in 8 of 24 settings (loses to
+/// it in 11, within noise in 5) and the worst value in 21 (loses in 0,
+/// within noise in 3)." `wins` starts the value's clause and precedes its
+/// wins; `loses` precedes its losses.
+fn grid_outcomes(report: &str, wins: &str, loses: &str) -> String {
+    let sentence = &report[report.find("\nOf ").expect("the report compares REC with the fixed grid")..];
+    let clause = &sentence[sentence.find(wins).unwrap_or_else(|| panic!("no `{wins}`"))..];
+    format!(
+        "{} / {} / {}",
+        number_after(clause, wins),
+        number_after(clause, "within noise in "),
+        number_after(clause, loses)
+    )
+}
+
+#[test]
+fn the_readme_quotes_the_performance_document() {
+    let (readme, performance) = (doc("README.md"), doc("docs/PERFORMANCE.md"));
+    let table = |text: &str| -> Vec<String> {
+        text.lines()
+            .skip_while(|l| !l.starts_with("| Figure 2's α = 1, λ = 0.9 cell |"))
+            .take_while(|l| l.starts_with('|'))
+            .map(String::from)
+            .collect()
+    };
+    let shown = table(&readme.text);
+    assert!(shown.len() >= 3, "README shows the instructions per step against the C version");
+    assert_eq!(shown, table(&performance.text), "README's speed table is not docs/PERFORMANCE.md's: copy it");
+}
+
+#[test]
+fn the_python_quick_start_is_the_same_on_the_packages_page() {
+    let (readme, package) = (doc("README.md"), doc("rec-lambda-py/README.md"));
+    let script = readme.code_blocks("python").into_iter().next().expect("README has a Python quick start");
+    assert!(script.contains("print("), "the quick start is a script that prints");
+    assert!(
+        package.code_blocks("python").contains(&script),
+        "rec-lambda-py/README.md's quick start is not README.md's: copy it"
+    );
+}
+
+/// GitHub's anchor of a heading: lower case, punctuation dropped, spaces
+/// made hyphens.
+fn anchor(heading: &str) -> String {
+    heading
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter(|c| c.is_alphanumeric() || matches!(c, '-' | '_' | ' '))
+        .map(|c| if c == ' ' { '-' } else { c })
+        .collect()
+}
+
+/// The anchors of a document's headings.
+fn anchors(doc: &Doc) -> Vec<String> {
+    doc.lines_outside_code()
+        .into_iter()
+        .filter_map(|(_, line)| line.strip_prefix('#'))
+        .map(|heading| anchor(heading.trim_start_matches('#')))
+        .collect()
+}
+
+/// The targets of a line's inline links and images, `[text](target)`.
+fn link_targets(line: &str) -> Vec<&str> {
+    line.match_indices("](")
+        .filter_map(|(at, _)| line[at + 2..].split_once(')').map(|(target, _)| target))
+        .filter(|target| !target.contains(' '))
+        .collect()
+}
+
+#[test]
+fn every_relative_link_resolves() {
+    let docs = docs();
+    let mut links = 0;
+    for doc in &docs {
+        let dir = doc.path.parent().unwrap();
+        for (number, line) in doc.lines_outside_code() {
+            for target in link_targets(line) {
+                if target.contains("://") || target.starts_with("mailto:") {
+                    continue;
+                }
+                let at = format!("{}:{number}: `{target}`", doc.path.display());
+                let (file, fragment) = target.split_once('#').unwrap_or((target, ""));
+                let linked = if file.is_empty() { doc.path.clone() } else { normalise(&dir.join(file)) };
+                assert!(repository().join(&linked).exists(), "{at}: no such file");
+                if !fragment.is_empty() {
+                    assert!(
+                        linked.extension().is_some_and(|e| e == "md"),
+                        "{at}: an anchor in a file that is not Markdown"
+                    );
+                    let target_doc = Doc::read(&linked);
+                    assert!(anchors(&target_doc).iter().any(|a| a == fragment), "{at}: no heading with that anchor");
+                }
+                links += 1;
+            }
+        }
+    }
+    assert!(links > 50, "the documents link to each other: found only {links} links");
+}
+
+/// `path` without its `..` and `.` components (`docs/../README.md` is `README.md`).
+fn normalise(path: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for part in path.components() {
+        match part {
+            std::path::Component::ParentDir => assert!(out.pop(), "{} leaves the repository", path.display()),
+            std::path::Component::CurDir => {}
+            other => out.push(other),
+        }
+    }
+    out
+}
+
+/// `x` to `decimals` decimals, with the documents' minus sign.
 fn fixed(x: f64, decimals: usize) -> String {
     format!("{x:.decimals$}").replace('-', "−")
 }
 
-/// The README's numbers of `experiments/mountain-car.toml` are those of a
-/// full run: 100 runs of 3000 episodes, a quarter of the suite's time again.
+/// The numbers the documents give for `experiments/mountain-car.toml` are
+/// those of a full run: 100 runs of 3000 episodes.
 #[test]
-#[ignore = "a full run of 14 s, which .ci/run runs: cargo test --test readme -- --ignored"]
+#[ignore = "a full run of several seconds, which .ci/run runs: cargo test --test readme -- --ignored"]
 fn the_mountain_car_numbers_are_those_of_a_full_run() {
     let dir = tempfile::tempdir().unwrap();
     rec_lambda()
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .current_dir(repository())
         .args(["run", "experiments/mountain-car.toml", "--out"])
         .arg(dir.path())
         .assert()
@@ -184,8 +399,8 @@ fn the_mountain_car_numbers_are_those_of_a_full_run() {
         fixed(mean_0, 1),
         fixed(sem_0, 1)
     );
-    let readme = prose();
+    let docs = docs();
     for quoted in [last_bin, all] {
-        assert!(readme.contains(&quoted), "README should say: {quoted}");
+        assert_quoted(&docs, &quoted);
     }
 }
