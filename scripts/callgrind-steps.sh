@@ -5,7 +5,7 @@
 #
 # BINARY defaults to target/release/rec-lambda (build it with
 # `cargo build --release --bin rec-lambda`). For each policy it runs one run of
-# the README's Speed workloads twice under callgrind, on one thread, with a
+# docs/PERFORMANCE.md's workloads twice under callgrind, on one thread, with a
 # short and a long horizon, and divides the difference of the instruction
 # counts by the difference of the agent steps: start-up, parsing and writing
 # the results cancel out. The curve bin is as wide as the run, so the figure is

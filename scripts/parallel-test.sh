@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Tests the README's GNU parallel recipe, scripts/parallel-sweep.sh: a small sweep in 3 shards,
+# Tests docs/SWEEPS.md's GNU parallel recipe, scripts/parallel-sweep.sh: a small sweep in 3 shards,
 # run from outside the repository, must merge into summary.csv, curves.csv and states.csv
 # identical byte for byte to an unsharded run's; and with one shard failing, the recipe must
 # fail without writing merged results. Installs Debian's parallel when absent.

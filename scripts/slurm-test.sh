@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Tests the README's Slurm recipe, scripts/slurm/sweep.sbatch, on a private one-node Slurm
+# Tests docs/SWEEPS.md's Slurm recipe, scripts/slurm/sweep.sbatch, on a private one-node Slurm
 # cluster on localhost: runs a small sweep as a 3-task job array through that file, merges the
 # shards, and compares summary.csv, curves.csv and states.csv byte for byte with an unsharded
 # run. Installs Slurm and MUNGE from Debian's packages when they are absent (needs root, as the
@@ -195,7 +195,7 @@ node_idle() { [[ $(sinfo -h -n localhost -o %t) == idle ]]; }
 wait_for 30 "the node to be idle" node_idle
 say "cluster up:$node"
 
-# --- the sweep: the README's sbatch file as a job array, and an unsharded reference -----------
+# --- the sweep: docs/SWEEPS.md's sbatch file as a job array, and an unsharded reference --------
 rec=$bin
 if [[ -n $fail_task ]]; then
     rec=$tmp/rec-lambda-failing

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's "Standard tabular tasks" numbers and figure: each toy-text
+# The toy-text numbers and figure of docs/REPRODUCING.md: each toy-text
 # experiment file (REC-local) and the same file under the fixed-ε grid, then
 # docs/figures/toy-text.png.
 #
