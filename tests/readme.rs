@@ -65,6 +65,7 @@ impl Doc {
     }
 }
 
+/// The repository's root, where the documents and the experiment files are.
 fn repository() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
@@ -85,10 +86,6 @@ fn docs() -> Vec<Doc> {
     paths.into_iter().map(Doc::read).collect()
 }
 
-fn doc(path: &str) -> Doc {
-    Doc::read(path)
-}
-
 /// Panics unless some document says `quoted` (as prose: wrapped anywhere).
 fn assert_quoted(docs: &[Doc], quoted: &str) {
     assert!(docs.iter().any(|doc| doc.prose().contains(quoted)), "no document says: {quoted}");
@@ -96,7 +93,7 @@ fn assert_quoted(docs: &[Doc], quoted: &str) {
 
 #[test]
 fn the_configuration_reference_documents_every_setting() {
-    let config = doc("docs/CONFIG.md");
+    let config = Doc::read("docs/CONFIG.md");
     for key in rec_lambda_sweep::config::KEYS.iter() {
         assert!(
             config.text.contains(&format!("| `{}` |", key.path)),
@@ -187,7 +184,7 @@ fn number_after<'a>(text: &'a str, before: &str) -> &'a str {
 #[test]
 fn what_the_documents_quote_from_the_reports_is_what_they_say() {
     let docs = docs();
-    let (fig2, fig3) = (doc("docs/fig2-report.md").text, doc("docs/fig3-report.md").text);
+    let (fig2, fig3) = (Doc::read("docs/fig2-report.md").text, Doc::read("docs/fig3-report.md").text);
     let mut reports = verdict_rows(&fig2);
     reports.extend(verdict_rows(&fig3));
     assert_eq!(verdict_rows(&docs[0].text), reports, "README's verdict table is not the reports': copy it from docs/");
@@ -224,7 +221,7 @@ fn what_the_documents_quote_from_the_reports_is_what_they_say() {
     let took = |report: &str| number_after(report, "the REC experiment took ").to_string();
     assert_quoted(&docs, &format!("the paper's experiments took {} s and {} s", took(&fig2), took(&fig3)));
     assert_quoted(&docs, &format!("840 M agent steps) takes {} s on", took(&fig2)));
-    let meta = doc("docs/meta-report.md").text;
+    let meta = Doc::read("docs/meta-report.md").text;
     assert_quoted(&docs, &format!("The full run took {} s", number_after(&meta, "this invocation took ")));
 
     // The left-goal rates of ε-Greedy at λ = 0, 0.9 and 1, to two digits.
@@ -259,7 +256,7 @@ fn grid_outcomes(report: &str, wins: &str, loses: &str) -> String {
 
 #[test]
 fn the_readme_quotes_the_performance_document() {
-    let (readme, performance) = (doc("README.md"), doc("docs/PERFORMANCE.md"));
+    let (readme, performance) = (Doc::read("README.md"), Doc::read("docs/PERFORMANCE.md"));
     let table = |text: &str| -> Vec<String> {
         text.lines()
             .skip_while(|l| !l.starts_with("| Figure 2's α = 1, λ = 0.9 cell |"))
@@ -274,7 +271,7 @@ fn the_readme_quotes_the_performance_document() {
 
 #[test]
 fn the_python_quick_start_is_the_same_on_the_packages_page() {
-    let (readme, package) = (doc("README.md"), doc("rec-lambda-py/README.md"));
+    let (readme, package) = (Doc::read("README.md"), Doc::read("rec-lambda-py/README.md"));
     let script = readme.code_blocks("python").into_iter().next().expect("README has a Python quick start");
     assert!(script.contains("print("), "the quick start is a script that prints");
     assert!(
