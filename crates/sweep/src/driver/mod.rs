@@ -55,8 +55,8 @@ use rayon::prelude::*;
 
 use crate::config::{ConfigError, Experiment};
 use crate::output::parts::{
-    self, AssembleError, CRATE_VERSION, Part, PartStore, PartsConfig, PartsError, WorkItem, assemble, chunk_count,
-    config_hash, plan,
+    self, AssembleError, CRATE_VERSION, FinishedItem, PartStore, PartsConfig, PartsError, WorkItem, assemble,
+    chunk_count, config_hash, plan,
 };
 use crate::output::q_tables::{self, RunTables, ShardTables, TableStore, TablesConfig, TablesError};
 use crate::output::{OutputError, write_results};
@@ -458,7 +458,7 @@ pub fn run(experiment: &Experiment, options: &RunOptions, progress: &dyn Progres
     let wall_time_seconds = start.elapsed().as_secs_f64();
     let finished = finished?;
     let tables_recomputed = finished.iter().filter(|f| f.tables_recomputed).count();
-    let (parts, fresh): (Vec<Part>, Vec<bool>) = finished.into_iter().map(|f| (f.part, f.fresh)).unzip();
+    let (parts, fresh): (Vec<FinishedItem>, Vec<bool>) = finished.into_iter().map(|f| (f.part, f.fresh)).unzip();
     let agent_steps =
         parts.iter().zip(&fresh).filter(|(_, f)| **f).flat_map(|(p, _)| &p.stats).map(|s| s.agent_steps).sum();
     let timing = Timing::new(experiment, &parts, &fresh, threads, wall_time_seconds, agent_steps);
@@ -473,7 +473,7 @@ pub fn run(experiment: &Experiment, options: &RunOptions, progress: &dyn Progres
 
 /// A work item done by [`finish_item`].
 struct Finished {
-    part: Part,
+    part: FinishedItem,
     /// Computed now, not read back.
     fresh: bool,
     /// Read back, but its tables computed now.
@@ -541,8 +541,12 @@ fn finish_item(
     } else {
         chunks
     };
-    let part =
-        Part { config_hash: store.config_hash(), item: item.clone(), stats, seconds: started.elapsed().as_secs_f64() };
+    let part = FinishedItem {
+        config_hash: store.config_hash(),
+        item: item.clone(),
+        stats,
+        seconds: started.elapsed().as_secs_f64(),
+    };
     store.save(&part)?;
     progress.item_done(item, false);
     Ok(Finished { part, fresh: true, tables_recomputed: false })

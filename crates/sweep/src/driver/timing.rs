@@ -5,7 +5,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::config::Experiment;
-use crate::output::parts::Part;
+use crate::output::parts::FinishedItem;
 use crate::output::write_atomically;
 
 use super::DriverError;
@@ -51,7 +51,7 @@ impl Timing {
     /// now), `agent_steps` taken in `wall_time_seconds` on `threads` threads.
     pub(super) fn new(
         experiment: &Experiment,
-        parts: &[Part],
+        parts: &[FinishedItem],
         fresh: &[bool],
         threads: usize,
         wall_time_seconds: f64,

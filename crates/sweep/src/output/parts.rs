@@ -78,13 +78,14 @@ pub fn plan(experiment: &Experiment, shards: usize) -> Vec<WorkItem> {
     items
 }
 
-/// The finished statistics of one [`WorkItem`].
+/// The finished statistics of one [`WorkItem`]: what one file of `parts/`
+/// (a *part*) holds, `cell-NNNNN-chunk-NNNNNN.json`.
 ///
 /// `stats` are folded in order after the parts of earlier chunks: a whole
 /// cell stores its one merged total, a block of a split cell its chunks one
 /// by one, so that merging shards repeats the single-machine sums exactly.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Part {
+pub struct FinishedItem {
     /// The configuration it belongs to.
     pub config_hash: u64,
     /// What was computed.
@@ -334,10 +335,10 @@ impl PartStore {
     }
 
     /// The finished part of `item`, if an earlier invocation wrote it.
-    pub fn load(&self, item: &WorkItem) -> Result<Option<Part>, PartsError> {
+    pub fn load(&self, item: &WorkItem) -> Result<Option<FinishedItem>, PartsError> {
         let path = self.dir.join(item.file_name());
         let part = match fs::read(&path) {
-            Ok(bytes) => parse::<Part>(&path, &bytes)?,
+            Ok(bytes) => parse::<FinishedItem>(&path, &bytes)?,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
             Err(e) => return Err(read_error(&path)(e)),
         };
@@ -345,7 +346,7 @@ impl PartStore {
     }
 
     /// Writes a finished part.
-    pub fn save(&self, part: &Part) -> Result<(), PartsError> {
+    pub fn save(&self, part: &FinishedItem) -> Result<(), PartsError> {
         let path = self.dir.join(part.item.file_name());
         let json = serde_json::to_vec(part).expect("a part serialises");
         Ok(write_atomically(&path, &json)?)
@@ -377,7 +378,7 @@ fn read_config(path: &Path) -> Result<Option<PartsConfig>, PartsError> {
 }
 
 /// Reads the configuration and every part of a (shard's) output directory.
-pub fn read_dir(out: &Path) -> Result<(PartsConfig, Vec<Part>), PartsError> {
+pub fn read_dir(out: &Path) -> Result<(PartsConfig, Vec<FinishedItem>), PartsError> {
     let dir = out.join("parts");
     let config_file = dir.join("config.json");
     let config = read_config(&config_file)?.ok_or_else(|| PartsError::NotAnOutput { dir: out.into() })?;
@@ -391,7 +392,7 @@ pub fn read_dir(out: &Path) -> Result<(PartsConfig, Vec<Part>), PartsError> {
     names.sort();
     for path in names {
         let bytes = fs::read(&path).map_err(read_error(&path))?;
-        let part: Part = parse(&path, &bytes)?;
+        let part: FinishedItem = parse(&path, &bytes)?;
         if part.config_hash != config.config_hash {
             return Err(PartsError::ForeignPart { path });
         }
@@ -402,7 +403,11 @@ pub fn read_dir(out: &Path) -> Result<(PartsConfig, Vec<Part>), PartsError> {
 
 /// Every cell's statistics from the parts of a complete plan: for each cell,
 /// its parts' statistics folded in chunk order. Errors name what is missing.
-pub fn assemble(experiment: &Experiment, shards: usize, parts: &[Part]) -> Result<Vec<CellStats>, AssembleError> {
+pub fn assemble(
+    experiment: &Experiment,
+    shards: usize,
+    parts: &[FinishedItem],
+) -> Result<Vec<CellStats>, AssembleError> {
     let missing: Vec<WorkItem> =
         plan(experiment, shards).into_iter().filter(|item| !parts.iter().any(|p| p.item == *item)).collect();
     if !missing.is_empty() {
@@ -410,7 +415,7 @@ pub fn assemble(experiment: &Experiment, shards: usize, parts: &[Part]) -> Resul
     }
     let mut cells = Vec::with_capacity(experiment.cells.len());
     for cell in 0..experiment.cells.len() {
-        let mut mine: Vec<&Part> = parts.iter().filter(|p| p.item.cell == cell).collect();
+        let mut mine: Vec<&FinishedItem> = parts.iter().filter(|p| p.item.cell == cell).collect();
         mine.sort_by_key(|p| p.item.chunks.start);
         mine.dedup_by_key(|p| p.item.chunks.start);
         let runs = 0..experiment.runs;
