@@ -4,7 +4,7 @@ use std::fs::{self, File, OpenOptions, TryLockError};
 use std::io::{Seek, Write};
 use std::path::{Path, PathBuf};
 
-use super::DriverError;
+use super::error::DriverError;
 
 /// A lock on an output directory, held until dropped.
 ///

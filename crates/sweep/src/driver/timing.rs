@@ -8,7 +8,7 @@ use crate::config::Experiment;
 use crate::output::parts::FinishedItem;
 use crate::output::write_atomically;
 
-use super::DriverError;
+use super::error::DriverError;
 
 /// The name of the timing file in an output directory.
 pub const TIMING_FILE: &str = "timing.json";
@@ -47,11 +47,12 @@ pub struct CellTiming {
 }
 
 impl Timing {
-    /// The timing of `parts` (`fresh[i]` tells whether `parts[i]` was computed
-    /// now), `agent_steps` taken in `wall_time_seconds` on `threads` threads.
+    /// The timing of the `finished` items (`fresh[i]` tells whether
+    /// `finished[i]` was computed now), `agent_steps` taken in
+    /// `wall_time_seconds` on `threads` threads.
     pub(super) fn new(
         experiment: &Experiment,
-        parts: &[FinishedItem],
+        finished: &[FinishedItem],
         fresh: &[bool],
         threads: usize,
         wall_time_seconds: f64,
@@ -62,7 +63,7 @@ impl Timing {
             .iter()
             .enumerate()
             .map(|(cell, c)| {
-                let mine = || parts.iter().zip(fresh).filter(move |(p, _)| p.item.cell == cell);
+                let mine = || finished.iter().zip(fresh).filter(move |(p, _)| p.item.cell == cell);
                 CellTiming {
                     key: c.spec.key(),
                     computed_now: mine().any(|(_, f)| *f),
