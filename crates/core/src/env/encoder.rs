@@ -4,7 +4,7 @@
 
 use rand::Rng;
 
-use super::{ContinuousEnvironment, Environment, Step};
+use super::{ContinuousEnvironment, Environment, ObservationBounds, Step};
 
 /// Maps an observation to one of `0..num_states()` states.
 ///
@@ -481,5 +481,9 @@ impl<E: ContinuousEnvironment, S: StateEncoder> Environment for Tabular<E, S> {
 
     fn goal_reached(&self) -> usize {
         self.env.goal_reached()
+    }
+
+    fn continuous_observation(&self) -> Option<(&[f64], ObservationBounds<'_>)> {
+        Some((self.env.observation(), self.env.observation_bounds()))
     }
 }

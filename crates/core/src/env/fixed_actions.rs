@@ -2,7 +2,7 @@
 
 use rand::Rng;
 
-use super::{Environment, Step, TabularModel};
+use super::{Environment, ObservationBounds, Step, TabularModel};
 
 /// `env` with its number of actions `A` fixed in the type: the same task,
 /// step for step and draw for draw, but its
@@ -78,5 +78,9 @@ impl<E: Environment, const A: usize> Environment for FixedActions<E, A> {
 
     fn model(&self) -> Option<&TabularModel> {
         self.env.model()
+    }
+
+    fn continuous_observation(&self) -> Option<(&[f64], ObservationBounds<'_>)> {
+        self.env.continuous_observation()
     }
 }

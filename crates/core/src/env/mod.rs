@@ -41,6 +41,10 @@ pub struct Step {
     pub terminal: bool,
 }
 
+/// The box `(lows, highs)` a continuous observation lies in, one entry per
+/// dimension each.
+pub type ObservationBounds<'a> = (&'a [f64], &'a [f64]);
+
 /// A tabular task: states and actions are indices.
 ///
 /// # Example
@@ -102,6 +106,23 @@ pub trait Environment {
     /// ([`ModelEnvironment`]); `None` for tasks with continuous dynamics or
     /// noise (the default). `rec-lambda model` prints it.
     fn model(&self) -> Option<&TabularModel> {
+        None
+    }
+
+    /// The continuous observation the current state index stands for, and
+    /// the box `(lows, highs)` every observation lies in, for a continuous
+    /// task seen through a [`StateEncoder`] ([`Tabular`]); `None` for a
+    /// task whose states are its own (the default).
+    ///
+    /// ```
+    /// use rec_lambda::env::{CrawlingRobot, Environment, FixedActions, MountainCar, Tabular};
+    /// let car = FixedActions::<_, 3>::new(Tabular::grid(MountainCar::new(), &[20, 20])?).unwrap();
+    /// let (observation, (lows, highs)) = car.continuous_observation().expect("a car on a grid");
+    /// assert_eq!((observation, lows[0], highs[0]), (&[-0.5, 0.0][..], -1.2, 0.6));
+    /// assert!(CrawlingRobot::new(1.0).continuous_observation().is_none());
+    /// # Ok::<(), rec_lambda::env::GridError>(())
+    /// ```
+    fn continuous_observation(&self) -> Option<(&[f64], ObservationBounds<'_>)> {
         None
     }
 }

@@ -437,8 +437,9 @@ pub enum EnvironmentSpec {
 pub trait EnvironmentVisitor {
     /// What the visit returns.
     type Output;
-    /// Called once with the built task.
-    fn visit<E: Environment + Clone + Send + Sync>(self, env: E) -> Self::Output;
+    /// Called once with the built task. It borrows nothing (`'static`), so
+    /// the visitor may also keep it, boxed, beyond the visit.
+    fn visit<E: Environment + Clone + Send + Sync + 'static>(self, env: E) -> Self::Output;
 }
 
 impl EnvironmentSpec {
