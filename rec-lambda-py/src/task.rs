@@ -1,90 +1,22 @@
 //! `Task`: the built-in tasks (crawling robot, the mountain cars,
-//! Gymnasium's toy-text tasks) as Rust environments for Python.
+//! Gymnasium's toy-text tasks) as Rust environments for Python, each built
+//! from its settings by the core (`environment.rs`).
 
 use numpy::PyArray1;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use rec_lambda::env::{
-    ContinuousEnvironment, CrawlingRobot, Environment, GridEncoder, ModelEnvironment, MountainCar, Tabular,
-    TwoGoalMountainCar,
-};
 use rec_lambda::experiment::{EnvironmentKind, EnvironmentSpec};
 use rec_lambda::run::{RunRng, run_rng};
 
 use crate::convert::{self, index, index_below, insert, to_toml};
-
-/// An observation box, `(lows, highs)`.
-type Bounds<'a> = (&'a [f64], &'a [f64]);
+use crate::environment::{self, DynEnvironment};
 
 /// Two float64 arrays, `(lows, highs)`, for Python.
 type PyBounds<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
 
 /// The tasks a [`Task`] can be: every built-in one.
 pub const TASK_KINDS: [&str; EnvironmentKind::NAMES.len()] = EnvironmentKind::NAMES;
-
-/// A built-in task as its concrete type. (The crawler carries its reward
-/// model inline; boxing it would add an indirection to every step.)
-#[derive(Debug, Clone)]
-#[allow(clippy::large_enum_variant)]
-pub enum TaskEnv {
-    Crawler(CrawlingRobot),
-    MountainCar(Tabular<MountainCar, GridEncoder>),
-    TwoGoal(Tabular<TwoGoalMountainCar, GridEncoder>),
-    /// Gymnasium's toy-text tasks: a finite MDP's table.
-    Model(ModelEnvironment),
-}
-
-macro_rules! each {
-    ($env:expr, $e:ident => $body:expr) => {
-        match $env {
-            TaskEnv::Crawler($e) => $body,
-            TaskEnv::MountainCar($e) => $body,
-            TaskEnv::TwoGoal($e) => $body,
-            TaskEnv::Model($e) => $body,
-        }
-    };
-}
-
-impl TaskEnv {
-    fn from_spec(spec: &EnvironmentSpec) -> PyResult<Self> {
-        let grid = |e: &dyn std::error::Error| PyValueError::new_err(convert::chain(e));
-        Ok(match spec {
-            EnvironmentSpec::Crawler { reward_noise_sd } => TaskEnv::Crawler(CrawlingRobot::new(*reward_noise_sd)),
-            EnvironmentSpec::MountainCar { bins } => {
-                TaskEnv::MountainCar(Tabular::grid(MountainCar::new(), bins).map_err(|e| grid(&e))?)
-            }
-            EnvironmentSpec::TwoGoalMountainCar { bins, settings } => {
-                let car = TwoGoalMountainCar::new(settings.clone()).map_err(|e| grid(&e))?;
-                TaskEnv::TwoGoal(Tabular::grid(car, bins).map_err(|e| grid(&e))?)
-            }
-            EnvironmentSpec::FrozenLake(lake) => {
-                TaskEnv::Model(ModelEnvironment::new(lake.model().map_err(|e| grid(&e))?))
-            }
-            EnvironmentSpec::CliffWalking(cliff) => TaskEnv::Model(ModelEnvironment::new(cliff.model())),
-            EnvironmentSpec::Taxi(taxi) => TaskEnv::Model(ModelEnvironment::new(taxi.model().map_err(|e| grid(&e))?)),
-            EnvironmentSpec::Custom(_) => {
-                return Err(PyValueError::new_err(format!(
-                    "{:?} is not available as a Task: use one of {}",
-                    spec.kind(),
-                    TASK_KINDS.join(", ")
-                )));
-            }
-        })
-    }
-
-    fn continuous(&self) -> Option<(&[f64], Bounds<'_>)> {
-        match self {
-            TaskEnv::Crawler(_) | TaskEnv::Model(_) => None,
-            TaskEnv::MountainCar(t) => Some((t.env().observation(), t.env().observation_bounds())),
-            TaskEnv::TwoGoal(t) => Some((t.env().observation(), t.env().observation_bounds())),
-        }
-    }
-
-    fn goal_reached(&self) -> usize {
-        each!(self, e => e.goal_reached())
-    }
-}
 
 /// Task(kind, *, seed=0, time_limit=True, **settings)
 ///
@@ -101,7 +33,7 @@ impl TaskEnv {
 /// Rust.
 #[pyclass(module = "rec_lambda._core", name = "Task")]
 pub struct Task {
-    env: TaskEnv,
+    env: Box<dyn DynEnvironment>,
     spec: EnvironmentSpec,
     rng: RunRng,
     limit: Option<u64>,
@@ -114,11 +46,11 @@ pub struct Task {
 
 impl Task {
     pub fn n_states(&self) -> usize {
-        each!(&self.env, e => e.num_states())
+        self.env.num_states()
     }
 
     pub fn n_actions(&self) -> usize {
-        each!(&self.env, e => e.num_actions())
+        self.env.num_actions()
     }
 
     pub fn kind(&self) -> &'static str {
@@ -130,8 +62,10 @@ impl Task {
         self.limit
     }
 
-    pub fn env_mut(&mut self) -> &mut TaskEnv {
-        &mut self.env
+    /// The task's settings: `Agent.train` runs the core's loops on a task
+    /// built from them (never a user's task: [`environment::build`] refused it).
+    pub fn spec(&self) -> &EnvironmentSpec {
+        &self.spec
     }
 
     /// After an agent ran on the task: a fresh episode must start with reset.
@@ -196,7 +130,7 @@ impl Task {
         }
         let cell = experiment.cells.into_iter().next().expect("one cell");
         let spec = cell.spec.environment;
-        let env = TaskEnv::from_spec(&spec)?;
+        let env = environment::build(&spec)?;
         let limit = spec.default_max_episode_steps();
         Ok(Self {
             env,
@@ -223,7 +157,7 @@ impl Task {
             self.rng = run_rng(seed as u64, 0, 0);
         }
         let rng = &mut self.rng;
-        self.state = each!(&mut self.env, e => e.reset(rng));
+        self.state = self.env.reset(rng);
         self.steps = 0;
         self.started = true;
         self.last_terminal = false;
@@ -238,7 +172,7 @@ impl Task {
             return Err(PyValueError::new_err("step before reset: call reset() to start an episode"));
         }
         let rng = &mut self.rng;
-        let step = each!(&mut self.env, e => e.step(action, rng));
+        let step = self.env.step(action, rng);
         self.steps += 1;
         self.state = step.state;
         let truncated = !step.terminal && self.time_limit && self.limit.is_some_and(|l| self.steps >= l);
@@ -258,19 +192,21 @@ impl Task {
     /// The continuous state (position, velocity) of a mountain car as float64; None for the crawler.
     #[getter]
     fn observation<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.env.continuous().map(|(obs, _)| PyArray1::from_slice(py, obs))
+        self.env.continuous_observation().map(|(obs, _)| PyArray1::from_slice(py, obs))
     }
 
     /// The box (lows, highs) the observation lies in; None for the crawler.
     #[getter]
     fn observation_bounds<'py>(&self, py: Python<'py>) -> Option<PyBounds<'py>> {
-        self.env.continuous().map(|(_, (lo, hi))| (PyArray1::from_slice(py, lo), PyArray1::from_slice(py, hi)))
+        self.env
+            .continuous_observation()
+            .map(|(_, (lo, hi))| (PyArray1::from_slice(py, lo), PyArray1::from_slice(py, hi)))
     }
 
     /// The name of the goal the last step reached, if it was terminal.
     #[getter]
     fn goal(&self) -> Option<&'static str> {
-        self.last_terminal.then(|| each!(&self.env, e => e.goal_names())[self.env.goal_reached()])
+        self.last_terminal.then(|| self.env.goal_names()[self.env.goal_reached()])
     }
 
     #[getter(n_states)]
@@ -302,7 +238,7 @@ impl Task {
 
     #[getter]
     fn goal_names(&self) -> Vec<&'static str> {
-        each!(&self.env, e => e.goal_names()).to_vec()
+        self.env.goal_names().to_vec()
     }
 
     /// The grid bins (position, velocity) of a mountain car; None for the crawler.

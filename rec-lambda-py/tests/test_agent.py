@@ -252,3 +252,18 @@ def test_bad_meta_slots_raise_the_cli_messages():
         Agent(4, 2, alpha=0.5, gamma=1.0, lambda_=0.5, value=0.1, meta=meta)
     with pytest.raises(TypeError, match="meta must be a dict"):
         Agent(4, 2, alpha=0.5, gamma=1.0, lambda_=0.5, meta="rec-local")
+
+
+@pytest.mark.parametrize("kind", rec_lambda.TASKS)
+def test_every_task_of_the_core_steps_and_trains(kind):
+    # Tasks are built by the core's dispatch: every one it has is a Task, with no list of them here.
+    assert rec_lambda.TASKS == rec_lambda._core.EXPERIMENT_TASKS
+    task = Task(kind)
+    state = task.reset()
+    assert 0 <= state < task.n_states
+    assert (task.observation is None) == (task.observation_bounds is None)
+    agent = make("egreedy", "rec-local", task.n_states, task.n_actions)
+    length = {"episodes": 2} if task.episodic else {"steps": 100}
+    returns = agent.train(task, **length)
+    assert len(returns) == (2 if task.episodic else 100)
+    assert len(agent.episode_lengths) == (2 if task.episodic else 0)
