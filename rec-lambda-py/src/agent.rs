@@ -280,10 +280,10 @@ impl Agent {
                 (None, Some(steps)) => Horizon::Steps { steps, max_steps: limit },
                 (None, None) => unreachable!("checked above"),
             };
-            let Self { inner, rng, .. } = self;
-            let spec = task.spec();
-            let outcome = py.detach(|| inner.run_task(spec, horizon, rng)).map_err(|e| convert::value_error(&e))?;
-            task.after_run();
+            let Self { inner, rng, spec, .. } = self;
+            let task = &mut *task;
+            let outcome =
+                py.detach(|| task.train(inner.as_mut(), spec, horizon, rng)).map_err(|e| convert::value_error(&e))?;
             return self.trained(py, outcome);
         }
         let mut gym = GymTrainer { learner: self.inner.as_mut(), rng: &mut self.rng, states: self.states };

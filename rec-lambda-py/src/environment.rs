@@ -1,16 +1,25 @@
-//! The task a `Task` steps: built by the core's one dispatch point,
+//! The task behind a `Task`: built by the core's one dispatch point,
 //! [`EnvironmentSpec::with_env`], and kept behind the object-safe
 //! [`DynEnvironment`], so a task added to the core needs nothing here.
 //!
 //! Python steps it one call at a time, so one virtual call a step costs
-//! nothing next to the call from Python; `Agent.train` on a `Task` runs the
-//! core's loops on a task of its own, compiled for its type (`runs.rs`).
+//! nothing next to the call from Python. `Agent.train` on a `Task` runs the
+//! core's loops ([`run_on`]) on it, compiled for its type and the learner's.
+
+use std::any::Any;
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use rec_lambda::control::ParameterControl;
 use rec_lambda::env::{Environment, ObservationBounds, Step};
-use rec_lambda::experiment::{EnvironmentKind, EnvironmentSpec, EnvironmentVisitor};
-use rec_lambda::run::RunRng;
+use rec_lambda::experiment::{
+    EnvironmentKind, EnvironmentSpec, EnvironmentVisitor, LearnerSpec, LearnerVisitor, with_learner,
+};
+use rec_lambda::policy::Policy;
+use rec_lambda::run::{Learner, LearnerError, RunRng};
+
+use crate::learner::DynLearner;
+use crate::runs::{Horizon, Outcome, run_on};
 
 /// A task of any type, object-safe: [`Environment`] with the run's
 /// generator as its generator type.
@@ -29,6 +38,16 @@ pub trait DynEnvironment: Send + Sync {
     fn goal_reached(&self) -> usize;
     /// [`Environment::continuous_observation`].
     fn continuous_observation(&self) -> Option<(&[f64], ObservationBounds<'_>)>;
+    /// Runs `learner`, which [`with_learner`] built from `spec`, for
+    /// `horizon` on this task, in the core's loops compiled for the task's
+    /// type and the learner's.
+    fn train(
+        &mut self,
+        learner: &mut dyn DynLearner,
+        spec: &LearnerSpec,
+        horizon: Horizon,
+        rng: &mut RunRng,
+    ) -> Result<Outcome, LearnerError>;
 }
 
 impl<E: Environment + Send + Sync> DynEnvironment for E {
@@ -58,6 +77,49 @@ impl<E: Environment + Send + Sync> DynEnvironment for E {
 
     fn continuous_observation(&self) -> Option<(&[f64], ObservationBounds<'_>)> {
         Environment::continuous_observation(self)
+    }
+
+    fn train(
+        &mut self,
+        learner: &mut dyn DynLearner,
+        spec: &LearnerSpec,
+        horizon: Horizon,
+        rng: &mut RunRng,
+    ) -> Result<Outcome, LearnerError> {
+        let (states, actions) = (learner.agent().num_states(), learner.agent().num_actions());
+        with_learner(spec, states, actions, TrainOn { env: self, learner: learner.as_any_mut(), horizon, rng })?
+    }
+}
+
+/// Runs a learner of known settings on a task of known type.
+///
+/// Both are held behind trait objects, so neither knows the other's type;
+/// the task's is known inside [`DynEnvironment::train`], and the learner's
+/// is named by the learner that [`with_learner`] builds again from the same
+/// settings, whose type is the same (it depends on the settings alone).
+/// That copy only names the type: the run is the held learner's.
+struct TrainOn<'a, E> {
+    env: &'a mut E,
+    learner: &'a mut dyn Any,
+    horizon: Horizon,
+    rng: &'a mut RunRng,
+}
+
+impl<E: Environment> LearnerVisitor for TrainOn<'_, E> {
+    type Output = Result<Outcome, LearnerError>;
+
+    fn visit<P, C, L, A>(self, _same_type: Learner<P, C, L, A>) -> Self::Output
+    where
+        P: Policy + Clone + Send + Sync + 'static,
+        C: ParameterControl + Clone + Send + Sync + 'static,
+        L: ParameterControl + Clone + Send + Sync + 'static,
+        A: ParameterControl + Clone + Send + Sync + 'static,
+    {
+        let learner = self
+            .learner
+            .downcast_mut::<Learner<P, C, L, A>>()
+            .expect("with_learner builds one type for one learner's settings");
+        run_on(learner, self.env, self.horizon, self.rng)
     }
 }
 

@@ -3,16 +3,17 @@
 //! point ([`with_learner`]), so each combination has its own compiled step
 //! loop; Python holds it behind the object-safe [`DynLearner`].
 
+use std::any::Any;
+
 use rec_lambda::agent::{QLambda, Transition};
 use rec_lambda::control::ParameterControl;
-use rec_lambda::experiment::{EnvironmentSpec, LearnerSpec, LearnerVisitor, with_learner};
+use rec_lambda::experiment::{LearnerSpec, LearnerVisitor, with_learner};
 use rec_lambda::policy::Policy;
 use rec_lambda::run::{Learner, LearnerError, RunRng};
 
-use crate::runs::{Horizon, Outcome, RunOnTask};
-
 /// A learner of any policy and control, object-safe. Each method is one
-/// virtual call; the loops inside `run_task` are compiled per combination.
+/// virtual call; `DynEnvironment::train` runs it in loops compiled for its
+/// combination and the task.
 pub trait DynLearner: Send + Sync {
     /// [`Learner::act`].
     fn act(&mut self, state: usize, rng: &mut RunRng) -> usize;
@@ -35,18 +36,17 @@ pub trait DynLearner: Send + Sync {
     fn exploration(&self) -> Option<(f64, f64, f64)>;
     /// Whether every value the learner holds is finite.
     fn is_finite(&self) -> bool;
-    /// Runs on the task `task` describes, a built-in one, with the loops
-    /// compiled for this learner and that task.
-    fn run_task(&mut self, task: &EnvironmentSpec, horizon: Horizon, rng: &mut RunRng)
-    -> Result<Outcome, LearnerError>;
+    /// The learner as its own type, for a caller that knows it (see
+    /// `DynEnvironment::train`).
+    fn as_any_mut(&mut self) -> &mut dyn Any;
 }
 
 impl<P, C, L, A> DynLearner for Learner<P, C, L, A>
 where
-    P: Policy + Send + Sync,
-    C: ParameterControl + Send + Sync,
-    L: ParameterControl + Send + Sync,
-    A: ParameterControl + Send + Sync,
+    P: Policy + Send + Sync + 'static,
+    C: ParameterControl + Send + Sync + 'static,
+    L: ParameterControl + Send + Sync + 'static,
+    A: ParameterControl + Send + Sync + 'static,
 {
     fn act(&mut self, state: usize, rng: &mut RunRng) -> usize {
         Learner::act(self, state, rng)
@@ -92,13 +92,8 @@ where
             && self.alpha_control.is_finite()
     }
 
-    fn run_task(
-        &mut self,
-        task: &EnvironmentSpec,
-        horizon: Horizon,
-        rng: &mut RunRng,
-    ) -> Result<Outcome, LearnerError> {
-        task.with_env(RunOnTask { learner: self, horizon, rng })
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
     }
 }
 

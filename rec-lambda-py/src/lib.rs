@@ -4,10 +4,10 @@
 //! |---|---|
 //! | `agent.rs` | `Agent`, the Python class: settings, `act`/`learn`, `train`, what it learned |
 //! | `learner.rs` | the learner behind it: any policy × controls, built by the core's `with_learner` into a loop compiled for them, behind one object-safe trait |
-//! | `runs.rs` | `train` on a `Task`: the core's run loops on the task the core's `with_env` builds |
+//! | `runs.rs` | `train` on a `Task`: the core's run loops, for a number of episodes or steps |
 //! | `gym.rs` | `train` on a Gymnasium environment: the episode loop in Rust, the environment in Python |
 //! | `task.rs` | `Task`, the Python class: a built-in task, stepped from Python |
-//! | `environment.rs` | the task behind it, built by the core's `with_env`, behind one object-safe trait |
+//! | `environment.rs` | the task behind it, built by the core's `with_env`, behind one object-safe trait; `train` runs a learner on it in loops compiled for both |
 //! | `sweep.rs` | `run_experiment`, `keys`: the CLI's sweep driver and configuration reference |
 //! | `convert.rs` | Python values into settings, errors into exceptions with the CLI's messages |
 //!

@@ -1,9 +1,8 @@
-//! `Agent.train` on a `Task`: the core's run loops, on a task the core
-//! builds from the `Task`'s settings, for a number of episodes or steps.
+//! `Agent.train` on a `Task`: the core's run loops for a number of
+//! episodes or steps, and what they produced.
 
 use rec_lambda::control::ParameterControl;
 use rec_lambda::env::Environment;
-use rec_lambda::experiment::EnvironmentVisitor;
 use rec_lambda::policy::Policy;
 use rec_lambda::run::{Episode, EpisodeEnd, Learner, LearnerError, RunRng};
 
@@ -29,36 +28,10 @@ pub struct Outcome {
     pub goals: Vec<i64>,
 }
 
-/// Runs `learner` for `horizon` on the task
-/// [`EnvironmentSpec::with_env`](rec_lambda::experiment::EnvironmentSpec::with_env)
-/// builds, so the loops are compiled for the task's type as well as the
-/// learner's.
-///
-/// The task is built afresh for each run: the loops reset it before their
-/// first step, so it starts where the `Task` object's own copy would.
-pub struct RunOnTask<'a, P, C, L, A> {
-    /// The learner.
-    pub learner: &'a mut Learner<P, C, L, A>,
-    /// How long.
-    pub horizon: Horizon,
-    /// The learner's generator, from which the task draws too.
-    pub rng: &'a mut RunRng,
-}
-
-impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> EnvironmentVisitor
-    for RunOnTask<'_, P, C, L, A>
-{
-    type Output = Result<Outcome, LearnerError>;
-
-    fn visit<E: Environment + Clone + Send + Sync + 'static>(self, mut env: E) -> Self::Output {
-        run_on(self.learner, &mut env, self.horizon, self.rng)
-    }
-}
-
 /// The core's run loops on one concrete task: `run_continuing` for steps of
 /// a task without episodes, `run_episode` otherwise, exactly as the CLI runs
 /// a cell (the environment draws from the learner's generator).
-fn run_on<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl, E: Environment>(
+pub fn run_on<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl, E: Environment>(
     learner: &mut Learner<P, C, L, A>,
     env: &mut E,
     horizon: Horizon,

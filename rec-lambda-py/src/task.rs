@@ -6,11 +6,13 @@ use numpy::PyArray1;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use rec_lambda::experiment::{EnvironmentKind, EnvironmentSpec};
-use rec_lambda::run::{RunRng, run_rng};
+use rec_lambda::experiment::{EnvironmentKind, EnvironmentSpec, LearnerSpec};
+use rec_lambda::run::{LearnerError, RunRng, run_rng};
 
 use crate::convert::{self, index, index_below, insert, to_toml};
 use crate::environment::{self, DynEnvironment};
+use crate::learner::DynLearner;
+use crate::runs::{Horizon, Outcome};
 
 /// Two float64 arrays, `(lows, highs)`, for Python.
 type PyBounds<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
@@ -62,15 +64,18 @@ impl Task {
         self.limit
     }
 
-    /// The task's settings: `Agent.train` runs the core's loops on a task
-    /// built from them (never a user's task: [`environment::build`] refused it).
-    pub fn spec(&self) -> &EnvironmentSpec {
-        &self.spec
-    }
-
-    /// After an agent ran on the task: a fresh episode must start with reset.
-    pub fn after_run(&mut self) {
+    /// `Agent.train` on the task: [`DynEnvironment::train`]. A fresh episode
+    /// must then start with `reset`.
+    pub fn train(
+        &mut self,
+        learner: &mut dyn DynLearner,
+        spec: &LearnerSpec,
+        horizon: Horizon,
+        rng: &mut RunRng,
+    ) -> Result<Outcome, LearnerError> {
+        let outcome = self.env.train(learner, spec, horizon, rng)?;
         self.started = false;
+        Ok(outcome)
     }
 }
 
