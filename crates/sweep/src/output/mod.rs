@@ -4,12 +4,14 @@
 //! a file back gives the same `f64` bits. Each file is written to a temporary
 //! name and renamed into place, so a reader never sees half a file.
 
+mod atomic;
 pub mod parts;
 pub mod q_tables;
 
+pub use atomic::{OutputError, write_atomically};
+
 use std::fs;
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use serde::Serialize;
 
@@ -17,17 +19,6 @@ use crate::config::Experiment;
 use crate::schema::{self, BIN, CI95_HIGH, CI95_LOW, END, MEAN, RUNS, STATE, sem_column};
 use rec_lambda::experiment::{CellStats, Horizon, MetricNames};
 use rec_lambda::stats::RunningStats;
-
-/// A problem writing results.
-#[derive(Debug, thiserror::Error)]
-#[error("cannot write {path}: {source}")]
-pub struct OutputError {
-    /// The file or directory.
-    pub path: PathBuf,
-    /// Why.
-    #[source]
-    pub source: std::io::Error,
-}
 
 /// The header of `summary.csv` for an experiment with these settings columns
 /// and metrics: the settings, then [`RUNS`], [`MEAN`] with its standard error
@@ -201,19 +192,4 @@ fn num(x: f64) -> String {
 
 fn write_row(csv: &mut csv::Writer<Vec<u8>>, row: Vec<String>) {
     csv.write_record(row).expect("writing to memory cannot fail");
-}
-
-/// Writes `bytes` to `path` through a temporary file in the same directory,
-/// renamed into place, so that a reader never sees half a file.
-///
-/// # Errors
-///
-/// The temporary file cannot be created, written or synced, or cannot be
-/// renamed to `path`; the error names `path`.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
-    let tmp = path.with_extension(format!("{}.tmp", path.extension().and_then(|e| e.to_str()).unwrap_or_default()));
-    let error = |source| OutputError { path: path.into(), source };
-    let mut file = fs::File::create(&tmp).map_err(error)?;
-    file.write_all(bytes).and_then(|()| file.sync_all()).map_err(error)?;
-    fs::rename(&tmp, path).map_err(error)
 }

@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use super::write_atomically;
+use super::atomic::{OutputError, write_atomically};
 use crate::config::Experiment;
 use rec_lambda::experiment::{CHUNK_RUNS, CellStats};
 
@@ -226,8 +226,8 @@ fn write_error(path: &Path) -> impl FnOnce(std::io::Error) -> PartsError + '_ {
     move |source| PartsError::Write { path: path.into(), source }
 }
 
-impl From<super::OutputError> for PartsError {
-    fn from(e: super::OutputError) -> Self {
+impl From<OutputError> for PartsError {
+    fn from(e: OutputError) -> Self {
         Self::Write { path: e.path, source: e.source }
     }
 }

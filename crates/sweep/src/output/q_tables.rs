@@ -29,8 +29,8 @@ use std::sync::Mutex;
 
 use serde::{Deserialize, Serialize};
 
+use super::atomic::{OutputError, write_atomically};
 use super::parts::{CRATE_VERSION, WorkItem, chunk_count, plan};
-use super::write_atomically;
 use crate::config::Experiment;
 use rec_lambda::agent::QLambda;
 
@@ -151,8 +151,8 @@ pub enum TablesError {
     },
 }
 
-impl From<super::OutputError> for TablesError {
-    fn from(e: super::OutputError) -> Self {
+impl From<OutputError> for TablesError {
+    fn from(e: OutputError) -> Self {
         Self::Write { path: e.path, source: e.source }
     }
 }
