@@ -1,4 +1,4 @@
-//! The README's toy-text figure: REC-local against the fixed-ε grid on
+//! The toy-text figure of docs/REPRODUCING.md: REC-local against the fixed-ε grid on
 //! FrozenLake, CliffWalking and Taxi, one panel per task, each with its own
 //! return scale.
 //!
