@@ -77,13 +77,15 @@ pub(crate) fn exp_fast(x: f64) -> f64 {
 /// [`exp_fast`] of two arguments at once: the same operations in the same
 /// order, so the same bits, lane by lane. On x86-64 they are SSE2's packed
 /// forms (`mulpd`, `addpd`, ...: the same IEEE 754 operations, two at a
-/// time), which take about half the instructions of two calls (a Boltzmann
-/// weight pair, two of VDBE's Eq. 7 novelties); elsewhere, two calls.
+/// time), so one pass computes both (a Boltzmann weight pair, two of VDBE's
+/// Eq. 7 novelties); elsewhere, two calls.
 #[inline(always)]
 pub(crate) fn exp_fast_pair(x: [f64; 2]) -> [f64; 2] {
     #[cfg(target_arch = "x86_64")]
     {
-        exp_fast_pair_sse2(x)
+        // SAFETY: SSE2, the one feature `exp_fast_pair_sse2` enables, is
+        // part of every x86-64 target.
+        unsafe { exp_fast_pair_sse2(x) }
     }
     #[cfg(not(target_arch = "x86_64"))]
     {
@@ -91,40 +93,39 @@ pub(crate) fn exp_fast_pair(x: [f64; 2]) -> [f64; 2] {
     }
 }
 
-/// [`exp_reduced`] and [`exp_fast`]'s last line, in SSE2's two lanes.
+/// [`exp_reduced`] and [`exp_fast`]'s last line, in SSE2's two lanes. In a
+/// function that enables SSE2 the intrinsics are safe to call (none reads
+/// or writes through a pointer); Rust does not let such a function be
+/// `inline(always)`, but it is inlined all the same.
 #[cfg(target_arch = "x86_64")]
-#[inline(always)]
+#[target_feature(enable = "sse2")]
+#[inline]
 fn exp_fast_pair_sse2(x: [f64; 2]) -> [f64; 2] {
     use std::arch::x86_64::{
-        __m128d, _mm_add_epi64, _mm_add_pd, _mm_castpd_si128, _mm_castsi128_pd, _mm_cvtsi128_si64, _mm_mul_pd,
-        _mm_set_epi64x, _mm_set_pd, _mm_set1_pd, _mm_slli_epi64, _mm_storeu_pd, _mm_sub_pd, _mm_unpackhi_epi64,
+        __m128d, _mm_add_epi64, _mm_add_pd, _mm_castpd_si128, _mm_castsi128_pd, _mm_cvtsd_f64, _mm_cvtsi128_si64,
+        _mm_mul_pd, _mm_set_epi64x, _mm_set_pd, _mm_set1_pd, _mm_slli_epi64, _mm_sub_pd, _mm_unpackhi_epi64,
+        _mm_unpackhi_pd,
     };
-    // SAFETY: SSE2 is part of every x86-64 target; `storeu` writes the two
-    // lanes into `y`, which has room for them (and needs no alignment).
-    unsafe {
-        let splat = _mm_set1_pd;
-        let poly = |c_even: f64, c_odd: f64, r: __m128d| _mm_add_pd(splat(c_even), _mm_mul_pd(r, splat(c_odd)));
-        let x = _mm_set_pd(x[1], x[0]);
-        let kd = _mm_add_pd(_mm_mul_pd(splat(EXP_INV_LN2_N), x), splat(EXP_SHIFT));
-        let ki = _mm_castpd_si128(kd);
-        let kd = _mm_sub_pd(kd, splat(EXP_SHIFT));
-        let r =
-            _mm_add_pd(_mm_add_pd(x, _mm_mul_pd(kd, splat(EXP_NEG_LN2_HI_N))), _mm_mul_pd(kd, splat(EXP_NEG_LN2_LO_N)));
-        let (tail0, base0) = exp_table_row(_mm_cvtsi128_si64(ki) as u64);
-        let (tail1, base1) = exp_table_row(_mm_cvtsi128_si64(_mm_unpackhi_epi64(ki, ki)) as u64);
-        let tail = _mm_set_pd(f64::from_bits(tail1), f64::from_bits(tail0));
-        let top = _mm_slli_epi64::<EXP_SCALE_SHIFT>(ki);
-        let sbits = _mm_add_epi64(_mm_set_epi64x(base1 as i64, base0 as i64), top);
-        let r2 = _mm_mul_pd(r, r);
-        let tmp = _mm_add_pd(
-            _mm_add_pd(_mm_add_pd(tail, r), _mm_mul_pd(r2, poly(EXP_C2, EXP_C3, r))),
-            _mm_mul_pd(_mm_mul_pd(r2, r2), poly(EXP_C4, EXP_C5, r)),
-        );
-        let scale = _mm_castsi128_pd(sbits);
-        let mut y = [0.0; 2];
-        _mm_storeu_pd(y.as_mut_ptr(), _mm_add_pd(scale, _mm_mul_pd(scale, tmp)));
-        y
-    }
+    let splat = _mm_set1_pd;
+    let poly = |c_even: f64, c_odd: f64, r: __m128d| _mm_add_pd(splat(c_even), _mm_mul_pd(r, splat(c_odd)));
+    let x = _mm_set_pd(x[1], x[0]);
+    let kd = _mm_add_pd(_mm_mul_pd(splat(EXP_INV_LN2_N), x), splat(EXP_SHIFT));
+    let ki = _mm_castpd_si128(kd);
+    let kd = _mm_sub_pd(kd, splat(EXP_SHIFT));
+    let r = _mm_add_pd(_mm_add_pd(x, _mm_mul_pd(kd, splat(EXP_NEG_LN2_HI_N))), _mm_mul_pd(kd, splat(EXP_NEG_LN2_LO_N)));
+    let (tail0, base0) = exp_table_row(_mm_cvtsi128_si64(ki) as u64);
+    let (tail1, base1) = exp_table_row(_mm_cvtsi128_si64(_mm_unpackhi_epi64(ki, ki)) as u64);
+    let tail = _mm_set_pd(f64::from_bits(tail1), f64::from_bits(tail0));
+    let top = _mm_slli_epi64::<EXP_SCALE_SHIFT>(ki);
+    let sbits = _mm_add_epi64(_mm_set_epi64x(base1 as i64, base0 as i64), top);
+    let r2 = _mm_mul_pd(r, r);
+    let tmp = _mm_add_pd(
+        _mm_add_pd(_mm_add_pd(tail, r), _mm_mul_pd(r2, poly(EXP_C2, EXP_C3, r))),
+        _mm_mul_pd(_mm_mul_pd(r2, r2), poly(EXP_C4, EXP_C5, r)),
+    );
+    let scale = _mm_castsi128_pd(sbits);
+    let y = _mm_add_pd(scale, _mm_mul_pd(scale, tmp));
+    [_mm_cvtsd_f64(y), _mm_cvtsd_f64(_mm_unpackhi_pd(y, y))]
 }
 
 /// The common part of [`exp`]: `x = (k + r/ln2*128) ln2/128` and

@@ -29,26 +29,37 @@ pub(super) fn greedy<R: Rng + ?Sized>(values: &[f64], rng: &mut R) -> usize {
 /// at most 64 values.
 ///
 /// On x86-64 it compares two values at a time (SSE2, which every x86-64 CPU
-/// has): the same `==` (NaN equals nothing, −0 equals +0), in half the
-/// instructions of one compare and one shift per value (robot ε-greedy 322 →
-/// 316 instructions a step). Elsewhere it is [`best_bits_each`].
+/// has): the same `==` (NaN equals nothing, −0 equals +0), in fewer
+/// instructions than one compare and one shift per value. Elsewhere it is
+/// [`best_bits_each`].
 #[inline(always)]
 fn best_bits(values: &[f64], best: f64) -> u64 {
     #[cfg(target_arch = "x86_64")]
     {
-        use std::arch::x86_64::{_mm_cmpeq_pd, _mm_movemask_pd, _mm_set_pd, _mm_set1_pd};
-        // SAFETY: SSE2 is part of every x86-64 target.
-        let best2 = unsafe { _mm_set1_pd(best) };
-        let pairs = values.chunks_exact(2);
-        let last = pairs.remainder().first().map_or(0, |&q| u64::from(q == best) << (values.len() - 1));
-        pairs.enumerate().fold(last, |bits, (i, pair)| {
-            // SAFETY: as above.
-            let equal = unsafe { _mm_movemask_pd(_mm_cmpeq_pd(_mm_set_pd(pair[1], pair[0]), best2)) } as u64;
-            bits | equal << (2 * i)
-        })
+        // SAFETY: SSE2, the one feature `best_bits_sse2` enables, is part of
+        // every x86-64 target.
+        unsafe { best_bits_sse2(values, best) }
     }
     #[cfg(not(target_arch = "x86_64"))]
     best_bits_each(values, best)
+}
+
+/// [`best_bits`] in SSE2's two lanes. In a function that enables SSE2 the
+/// intrinsics are safe to call (none reads or writes through a pointer);
+/// Rust does not let such a function be `inline(always)`, but it is
+/// inlined all the same.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "sse2")]
+#[inline]
+fn best_bits_sse2(values: &[f64], best: f64) -> u64 {
+    use std::arch::x86_64::{_mm_cmpeq_pd, _mm_movemask_pd, _mm_set_pd, _mm_set1_pd};
+    let best2 = _mm_set1_pd(best);
+    let pairs = values.chunks_exact(2);
+    let last = pairs.remainder().first().map_or(0, |&q| u64::from(q == best) << (values.len() - 1));
+    pairs.enumerate().fold(last, |bits, (i, pair)| {
+        let equal = _mm_movemask_pd(_mm_cmpeq_pd(_mm_set_pd(pair[1], pair[0]), best2)) as u64;
+        bits | equal << (2 * i)
+    })
 }
 
 /// [`best_bits`] one value at a time.
