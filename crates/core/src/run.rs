@@ -433,9 +433,9 @@ impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> L
         let states = self.agent.num_states();
         assert!(state < states, "state {state} of a learner for {states} states");
         self.check_tables_against_agent();
-        // SAFETY: the state and the tables are checked just now; the width
-        // is the agent's.
+        // SAFETY: the state and the controls' tables are checked just now.
         let parameters = unsafe { self.parameters(state, rng) };
+        // SAFETY: the state is checked just now; the width is the agent's.
         let action = unsafe { self.select(state, self.agent.num_actions(), &parameters, rng) };
         self.in_progress = Some((state, parameters));
         action
@@ -464,8 +464,8 @@ impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> L
         // smaller table may have been put there since; so are the parts.
         assert!(state < states, "state {state} of a learner for {states} states");
         self.check_tables_against_agent();
-        // SAFETY: both states and the tables checked just now; the width is
-        // the agent's. Not `A::CONSTANT`: between steps the caller may have
+        // SAFETY: both states and the controls' tables checked just now; the
+        // width is the agent's. Not `A::CONSTANT`: between steps the caller may have
         // listed pairs with another α through the public `agent`.
         unsafe { self.update(transition, self.agent.num_actions(), &parameters, false) };
     }
@@ -475,8 +475,8 @@ impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> L
     ///
     /// # Safety
     ///
-    /// `state` is one of the agent's, and the parts' tables are the agent's
-    /// size ([`check_tables`](Self::check_tables) has passed).
+    /// `state` is one of the agent's, and the controls' tables are the
+    /// agent's size ([`check_tables`](Self::check_tables) has passed).
     #[inline(always)]
     unsafe fn parameters<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> StepParameters {
         // SAFETY: `state` is below every control's `num_states()`, by the
@@ -495,8 +495,7 @@ impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> L
     /// # Safety
     ///
     /// `state` is one of the agent's and `actions` its number of actions
-    /// ([`QLambda::row_unchecked`]); the policy's table is the agent's size
-    /// ([`check_tables`](Self::check_tables) has passed).
+    /// ([`QLambda::row_unchecked`]).
     #[inline(always)]
     unsafe fn select<R: Rng + ?Sized>(
         &mut self,
@@ -506,10 +505,8 @@ impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> L
         rng: &mut R,
     ) -> usize {
         // SAFETY: the caller's promise.
-        unsafe {
-            let values = self.agent.row_unchecked(state, actions);
-            self.policy.select_unchecked(values, state, parameters.exploration, rng)
-        }
+        let values = unsafe { self.agent.row_unchecked(state, actions) };
+        self.policy.select(values, state, parameters.exploration, rng)
     }
 
     /// A1:14-36 for `t` with this step's `parameters`, on rows of `actions`
@@ -526,7 +523,7 @@ impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> L
     /// # Safety
     ///
     /// Both states of `t` are the agent's and `actions` is its number of
-    /// actions ([`QLambda::learn_unchecked`]); the parts' tables are the
+    /// actions ([`QLambda::learn_unchecked`]); the controls' tables are the
     /// agent's size ([`check_tables`](Self::check_tables) has passed).
     #[inline(always)]
     unsafe fn update(&mut self, t: &Transition, actions: usize, parameters: &StepParameters, uniform_alpha: bool) {
@@ -585,7 +582,7 @@ impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> L
     /// # Safety
     ///
     /// `state` is one of the agent's states, `actions` its number of
-    /// actions, and the parts' tables are the agent's size
+    /// actions, and the controls' tables are the agent's size
     /// ([`check_tables`](Self::check_tables) has passed). The successor
     /// returned is then one of its states too.
     #[inline(always)]
@@ -599,6 +596,7 @@ impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> L
         // A1:5-11
         // SAFETY: the caller's promise.
         let parameters = unsafe { self.parameters(state, rng) };
+        // SAFETY: the caller's promise.
         let action = unsafe { self.select(state, actions, &parameters, rng) };
         // A1:12-13
         let step = env.step(action, rng);
@@ -667,9 +665,9 @@ impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> L
     ) -> Result<(), LearnerError> {
         let (mut state, actions) = self.begin_run(env, rng)?;
         for t in 0..steps {
-            // SAFETY: the start state, the width and the parts' tables are
-            // checked by `begin_run` (`check_env`), every later state by the
-            // step that returned it; nothing can replace a part meanwhile.
+            // SAFETY: the start state, the width and the controls' tables
+            // are checked by `begin_run` (`check_env`), every later state by
+            // the step that returned it; nothing can replace a part meanwhile.
             let step = unsafe { self.step(env, state, actions, rng) };
             on_step(t, step.reward, self);
             state = step.state;

@@ -562,32 +562,3 @@ fn select_frequencies_match_probabilities() {
     frequencies_match(vdbe.clone(), &values, 1, 1.0, 5, "VDBE-Softmax ε(1) ≈ 0.77");
     frequencies_match(vdbe, &values, 0, 1.0, 6, "VDBE-Softmax ε(0) = 1");
 }
-
-proptest! {
-    /// The learner's unchecked selection reads the state's own ε(s): after
-    /// Eq. 7 has moved the states' ε apart (a change of k/2 in state k), it
-    /// picks the action and makes the draws that `select` does, in every
-    /// state.
-    #[test]
-    fn vdbe_select_unchecked_is_select_in_every_state(
-        states in 1usize..12,
-        values in prop::collection::vec(-2.0f64..2.0, 4),
-        seed in any::<u64>(),
-    ) {
-        let mut policy = VdbeSoftmax::new(states, 4, 0.5).unwrap();
-        for state in 0..states {
-            policy.observe_value_change(state, state as f64 / 2.0, 1.0);
-        }
-        for state in 0..states {
-            let (mut checked, mut unchecked) = (policy.clone(), policy.clone());
-            let (mut rng, mut unchecked_rng) = (run_rng(seed, state as u64, 0), run_rng(seed, state as u64, 0));
-            for _ in 0..20 {
-                let action = checked.select(&values, state, 1.0, &mut rng);
-                // SAFETY: `state < states`, the policy's table.
-                let unchecked_action = unsafe { unchecked.select_unchecked(&values, state, 1.0, &mut unchecked_rng) };
-                prop_assert_eq!(action, unchecked_action);
-            }
-            prop_assert_eq!(&rng, &unchecked_rng);
-        }
-    }
-}

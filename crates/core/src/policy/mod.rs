@@ -173,33 +173,15 @@ pub trait Policy {
     fn num_actions(&self) -> usize;
 
     /// The number of states, for policies that keep a table per state
-    /// (VDBE-Softmax's ε(s)); `None` for the others, which serve any.
+    /// (VDBE-Softmax's ε(s)); `None` for the others, which serve any. It
+    /// never changes during a run: a [`Learner`](crate::run::Learner) checks
+    /// it against the task's states once, when the run begins.
     fn num_states(&self) -> Option<usize> {
         None
     }
 
     /// Chooses an action in `state` from its action values.
     fn select<R: Rng + ?Sized>(&mut self, values: &[f64], state: usize, parameter: f64, rng: &mut R) -> usize;
-
-    /// [`select`](Self::select) for a `state` the caller has checked
-    /// against [`num_states`](Self::num_states): what the learner calls, so
-    /// that a table per state is read without a bounds check (VDBE-Softmax's
-    /// ε(s)). By default it is `select`.
-    ///
-    /// # Safety
-    ///
-    /// If `num_states()` is `Some(n)`, `state < n`, as for
-    /// [`ParameterControl::parameter_unchecked`](crate::control::ParameterControl::parameter_unchecked).
-    #[inline(always)]
-    unsafe fn select_unchecked<R: Rng + ?Sized>(
-        &mut self,
-        values: &[f64],
-        state: usize,
-        parameter: f64,
-        rng: &mut R,
-    ) -> usize {
-        self.select(values, state, parameter, rng)
-    }
 
     /// Writes `π(state, a)` for every action into `out` (same length as `values`).
     fn probabilities(&self, values: &[f64], state: usize, parameter: f64, out: &mut [f64]);

@@ -99,21 +99,6 @@ impl Policy for VdbeSoftmax {
         self.explore.select(values, self.epsilon[state], rng)
     }
 
-    // The same without the bounds check (Figure 2's VDBE-Softmax cells: 3
-    // instructions a step).
-    #[inline(always)]
-    unsafe fn select_unchecked<R: Rng + ?Sized>(
-        &mut self,
-        values: &[f64],
-        state: usize,
-        _sensitivity: f64,
-        rng: &mut R,
-    ) -> usize {
-        // SAFETY: `state < self.epsilon.len()`, which is `num_states()` and
-        // cannot change through `&self`, by the caller's promise.
-        self.explore.select(values, unsafe { *self.epsilon.get_unchecked(state) }, rng)
-    }
-
     fn probabilities(&self, values: &[f64], state: usize, _sensitivity: f64, out: &mut [f64]) {
         self.explore.probabilities(values, self.epsilon[state], out);
     }
