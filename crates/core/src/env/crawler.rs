@@ -52,8 +52,8 @@ impl CrawlerAction {
 /// so that a step reads one byte instead of dividing and branching.
 const SUCCESSORS: [[u8; 4]; SIDE * SIDE] = successor_table();
 
-// Every state fits a byte, and every successor is a state: the robot's
-// step reads its tables by state without a bounds check.
+// Every state fits a byte (the table's type), and every successor is a
+// state: a step never leaves the grid.
 const _: () = {
     assert!(SIDE * SIDE <= 1 << u8::BITS);
     let mut state = 0;
@@ -239,22 +239,17 @@ impl Environment for CrawlingRobot {
     }
 
     // Into the learner's step loop: out of line it costs a call frame and
-    // the generator's state leaves registers (about 15 instructions a step).
+    // the generator's state leaves registers.
     #[inline(always)]
     fn step<R: Rng + ?Sized>(&mut self, action: usize, rng: &mut R) -> Step {
-        // SAFETY: `self.state` is a state: the constructors and `reset` set
-        // 0, and a step sets a successor, which is one (checked at compile
-        // time with the table). Not so the action: it is the caller's.
-        let (rewards, successors) =
-            unsafe { (self.model.rewards.get_unchecked(self.state), SUCCESSORS.get_unchecked(self.state)) };
-        let mut reward = rewards[action];
+        let mut reward = self.model.rewards[self.state][action];
         // No draw at all when noise is off, so the noiseless robot consumes
         // none of the run's random stream.
         if self.noise_sd > 0.0 {
             let z: f64 = StandardNormal.sample(rng);
             reward += self.noise_sd * z;
         }
-        self.state = usize::from(successors[action]);
+        self.state = usize::from(SUCCESSORS[self.state][action]);
         Step { state: self.state, reward, terminal: false }
     }
 }
