@@ -365,9 +365,11 @@ impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> L
     }
 
     /// Checks every part with a table per state (the policy and the
-    /// controls) against `states` of `reference`. The step loop reads the
-    /// controls' tables unchecked
-    /// ([`ParameterControl::parameter_unchecked`]) once this has passed.
+    /// controls) against `states` of `reference`. Their `num_states()`
+    /// never changes during a run ([`ParameterControl::num_states`],
+    /// [`Policy::num_states`]), so a run checks them once, when it begins;
+    /// the step loop then reads the controls' tables unchecked
+    /// ([`ParameterControl::parameter_unchecked`]).
     fn check_tables(&self, states: usize, reference: Component) -> Result<(), LearnerError> {
         let tables = [
             (Component::Policy, self.policy.num_states()),

@@ -75,9 +75,8 @@ pub trait ParameterControl {
     /// # Safety
     ///
     /// If `num_states()` is `Some(n)`, `state < n`. A learner checks
-    /// `num_states()` when a run begins and in every `act` and `learn`; an
-    /// implementation that relies on the promise must not let its number of
-    /// states change through a shared reference.
+    /// `num_states()` when a run begins and in every `act` and `learn`, and
+    /// relies on its contract: it never changes during a run.
     #[inline(always)]
     unsafe fn parameter_unchecked<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> f64 {
         self.parameter(state, rng)
@@ -96,6 +95,12 @@ pub trait ParameterControl {
 
     /// The number of states, for controls that keep a table per state
     /// (REC-local); `None` for the others, which serve any.
+    ///
+    /// It never changes during a run, not even through `&self` by interior
+    /// mutability (an `on_step` callback sees the learner by shared
+    /// reference): a [`Learner`](crate::run::Learner) checks it against the
+    /// task's states once, when the run begins, and its step loop then reads
+    /// the table unchecked ([`parameter_unchecked`](Self::parameter_unchecked)).
     fn num_states(&self) -> Option<usize> {
         None
     }
