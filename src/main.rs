@@ -1,4 +1,5 @@
 //! The `rec-lambda` command line: run experiment files, write result files.
+#![forbid(unsafe_code)]
 
 mod cli;
 

@@ -23,6 +23,7 @@
 //! assert_eq!(files.len(), 2);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+#![forbid(unsafe_code)]
 
 pub mod claims;
 pub mod labels;

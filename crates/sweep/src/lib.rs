@@ -8,6 +8,7 @@
 //! | [`config`] | experiment files and their sweep axes, into cells |
 //! | [`driver`] | running an experiment into an output directory (locked, resumable, sharded) and merging shards: what `rec-lambda run` and `merge` do |
 //! | [`output`] | `summary.csv`, `curves.csv`, `states.csv`, `manifest.json`; the per-cell parts that let sweeps resume and shards merge |
+#![forbid(unsafe_code)]
 
 pub mod config;
 pub mod driver;

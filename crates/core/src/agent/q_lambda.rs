@@ -303,10 +303,10 @@ impl QLambda {
         // (A constant message: a formatted one grows the step loop.)
         assert!(t.action < n, "the transition's action is not one of the table's actions");
         let pair = t.state * n + t.action;
-        // SAFETY (the rows here, and `pair` and the traced pairs below): the
-        // caller's states are rows of the table and the action is checked
-        // above, so `pair` is in the table; every pair on the trace list was
-        // such a `pair` when it was listed, and only this function lists.
+        // SAFETY: the caller's states are rows of the table. (For `pair` and
+        // the traced pairs below: the action is checked above, so `pair` is
+        // in the table; every pair on the trace list was such a `pair` when
+        // it was listed, and only this function lists.)
         let (values, next_values) = unsafe { (self.row_unchecked(t.state, n), self.row_unchecked(t.next_state, n)) };
         let value = values[t.action];
 
