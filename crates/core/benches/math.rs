@@ -2,10 +2,7 @@
 //! `rec_lambda::math::{exp, cos}`, on arguments like the core's: `exp` of
 //! (q - best)/τ in [-50, 0] (Softmax, Max-Boltzmann) and of θ in [-5, 5] (the
 //! log scale), `cos` of 3 x with x in [-1.2, 0.6] (the mountain car). Run with
-//! `cargo bench -p rec-lambda --bench math`. Measured on one core of this
-//! 2-core machine, ns a call (4,096 calls an iteration): `exp` 5.4 ours
-//! against 4.9 glibc's (FMA build); `cos`, scrambled, 14.4 against 10.0
-//! (before its near path, ours took 23.3 on the same day).
+//! `cargo bench -p rec-lambda --bench math` (4,096 calls an iteration).
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;

@@ -516,8 +516,7 @@ impl<P: Policy, C: ParameterControl, L: ParameterControl, A: ParameterControl> L
     ///
     /// Always inlined, and with it [`QLambda::learn`] and the trace list's
     /// pass: the step loop then compiles as one function, as it did before
-    /// `step` was split into act and learn (out of line it costs about 4%
-    /// more instructions per step).
+    /// `step` was split into act and learn.
     ///
     /// `uniform_alpha` is [`QLambda::learn_unchecked`]'s: every listed pair
     /// has this step's α.

@@ -391,8 +391,7 @@ impl ValueChanges {
 /// [`max_value`] of a row whose first value is not NaN; NaN if it is.
 ///
 /// One `maxsd` fewer a scan than `max_value`, which starts from −∞ so that
-/// it skips every NaN: this one starts from the first value. Over Figure
-/// 2's four policies that is 1568 → 1548 instructions a step. The learning
+/// it skips every NaN: this one starts from the first value. The learning
 /// step takes it as it is: a NaN in Q stays NaN whatever the step makes of
 /// it (an experiment reports it as a numerical error). The greedy choice
 /// falls back to `max_value` where it gives NaN.

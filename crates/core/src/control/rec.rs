@@ -88,17 +88,15 @@ impl<S: Scale> ParameterControl for RecLocal<S> {
         unsafe { self.observe_step_unchecked(state, feedback) }
     }
 
-    // The same without the bounds check, which with the table's length kept
-    // live cost up to 11 instructions a step (Figure 2's Softmax cells).
+    // The same without the bounds check, which keeps the table's length
+    // live through the step loop.
     #[inline(always)]
     unsafe fn parameter_unchecked<R: Rng + ?Sized>(&mut self, state: usize, rng: &mut R) -> f64 {
-        // SAFETY: `state < self.learners.len()`, which is `num_states()`
-        // and cannot change through `&self`, by the caller's promise.
+        // SAFETY: `state < self.learners.len()`, which is `num_states()`,
+        // by the caller's promise; nothing resizes `learners`.
         self.theta = unsafe { self.learners.get_unchecked(state) }.draw(rng);
         // The draw is clipped into the learners' bounds, which are
-        // `self.bounds`: no range test where they are in exp's fast path
-        // (Figure 2's α = 1, λ = 0.9 cell: Softmax 433 → 430, VDBE-Softmax
-        // 523 → 519 instructions a step).
+        // `self.bounds`: no range test where they are in exp's fast path.
         self.scale.scale().value_in_range(self.theta, self.theta_in_fast_range)
     }
 

@@ -62,28 +62,21 @@
 //! correctly rounded hardware `sqrt` and `fma`. Its errors stay below 1 ulp
 //! (at most 0.894 ulp for `exp`, 0.747 for `cos` on a sample like the one
 //! above), so it meets the letter of "within 1 ulp". We keep our own because,
-//! measured on the same arguments and machine:
+//! on the same arguments:
 //!
 //! * its `exp` (FreeBSD's `e_exp`) is not correctly rounded on 7.9% of the
 //!   arguments (ours: 0.08%), differs from glibc's on 9.7% of the (q - best)/τ
 //!   above (ours: on the 0.07% where glibc's own two builds disagree), and is
-//!   twice as slow: 10.8 ns a call against 5.4 ns for ours and 4.9 ns for
-//!   glibc's FMA build (criterion, scrambled arguments in [-50, 0], one
-//!   core). `exp` is the hot path of Softmax, Max-Boltzmann and VDBE-Softmax,
-//!   and even ours, without FMA, costs the robot's steps against glibc's FMA
-//!   build: Softmax 11.1 -> 10.2 M steps/s, VDBE-Softmax 9.3 -> 8.1 M
-//!   (criterion, `agent_steps`, REC-local, λ = 0.9, idle core; callgrind
-//!   counts 6% and 4% fewer instructions a step, glibc's being a call);
-//! * its `cos` (FreeBSD's `k_cos`) is faster than ours (7.8 ns a call when
-//!   glibc's took 8.4 ns; ours now takes 14.4 ns where glibc's takes 10.0 ns,
-//!   criterion, the car's arguments scrambled, one core) but misrounds 2.9% of
+//!   slower than ours. `exp` is the hot path of Softmax, Max-Boltzmann and
+//!   VDBE-Softmax; ours, without FMA, is somewhat slower than glibc's FMA
+//!   build, which is the price of the same bits everywhere;
+//! * its `cos` (FreeBSD's `k_cos`) is faster than ours but misrounds 2.9% of
 //!   the car's arguments. Ours is correctly rounded, so its bits are the one
 //!   right answer: any other correctly rounded `cos` (CORE-MATH's, or our own
-//!   near path below, which took ours from 23.3 to 14.4 ns without changing a
-//!   bit) gives the same, and the mountain car agrees with Gymnasium on glibc
-//!   wherever glibc rounds correctly (99.86% of the car's arguments). The
-//!   price: the car calls `cos` once a step, about 90 of the 558
-//!   instructions of a two-goal car's ε-greedy step (callgrind);
+//!   near path below, which made ours faster without changing a bit) gives
+//!   the same, and the mountain car agrees with Gymnasium on glibc wherever
+//!   glibc rounds correctly (99.86% of the car's arguments). The price: the
+//!   car calls `cos` once a step;
 //! * a crate's bits are those of a version: `libm` has been replacing
 //!   routines by correctly rounded ports, and a semver-compatible update
 //!   could change every golden file unless pinned with `=`.

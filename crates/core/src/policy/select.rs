@@ -88,8 +88,7 @@ fn tie_break<R: Rng + ?Sized>(values: &[f64], best: f64, rng: &mut R) -> usize {
 ///
 /// It calls `random_range`'s own sampler directly, which is inlined, where
 /// `random_range` may be a call: a call that takes the generator's address
-/// keeps its state out of registers for the whole step loop (about 15
-/// instructions a step on the robot).
+/// keeps its state out of registers for the whole step loop.
 #[inline(always)]
 pub(super) fn uniform_below<R: Rng + ?Sized>(n: usize, rng: &mut R) -> usize {
     <usize as SampleUniform>::Sampler::sample_single(0, n, rng).expect("a policy has at least one action")
@@ -101,10 +100,9 @@ pub(super) const SCRATCH: usize = 8;
 
 /// Room for `n` weights: the first `n` of `local` when they fit, else of the
 /// policy's own `buffer`. Inlined into the step loop with a constant `n`,
-/// the local array lives in registers: no weight is stored and read back
-/// (on the robot, about 13 instructions a Softmax step). Max-Boltzmann,
-/// which weighs only when it explores, measured worse with it (406 → 419)
-/// and keeps its buffer.
+/// the local array lives in registers: no weight is stored and read back.
+/// Max-Boltzmann, which weighs only when it explores, is slower with it and
+/// keeps its buffer.
 #[inline(always)]
 pub(super) fn scratch<'a>(local: &'a mut [f64; SCRATCH], buffer: &'a mut [f64], n: usize) -> &'a mut [f64] {
     if n <= SCRATCH { &mut local[..n] } else { &mut buffer[..n] }
@@ -122,9 +120,8 @@ pub(super) fn boltzmann_weights(values: &[f64], temperature: f64, weights: &mut 
     let mut sum = 0.0;
     // Two actions at a time: where both arguments are in exp's fast path
     // (x ≤ 0, and above −512; NaN is not), one `exp_fast_pair` gives both
-    // weights, a greedy one included (Figure 2's Softmax cells: 472 → 457
-    // instructions a step). Otherwise, as at a small τ where most weights
-    // underflow, each weight on its own.
+    // weights, a greedy one included. Otherwise, as at a small τ where most
+    // weights underflow, each weight on its own.
     let mut weight_pairs = weights.chunks_exact_mut(2);
     let mut value_pairs = values.chunks_exact(2);
     for (w, q) in (&mut weight_pairs).zip(&mut value_pairs) {
@@ -174,8 +171,7 @@ pub(super) fn scaled_boltzmann_weights(
     // The weights of the other values are exp((scaled − 1)/τ) with scaled in
     // [−1, 1] (or NaN). At the temperatures in use the argument is in exp's
     // fast path, which is then called without exp's range test: the same
-    // bits (robot: MBE 383 → 375, VDBE-Softmax 546 → 541 instructions a
-    // step). At smaller ones `scaled_weight` keeps the test and the cut at
+    // bits. At smaller ones `scaled_weight` keeps the test and the cut at
     // `EXP_ZERO`, out of the step loop.
     if temperature >= FAST_EXP_TEMPERATURE {
         weights_of_scaled(values, worst_weight, weights, |scaled| crate::math::exp_fast((scaled - 1.0) / temperature))

@@ -116,9 +116,8 @@ impl Policy for VdbeSoftmax {
         self.adapt(state, exp_fast(Self::novelty_exponent(value_change, sensitivity)));
     }
 
-    // Both exponentials at once, with the same bits as one at a time (the
-    // two-goal car, whose trace lists are long: 1216 → 1089 instructions a
-    // step).
+    // Both exponentials at once, with the same bits as one at a time: the
+    // two-goal car's trace lists are long.
     #[inline(always)]
     fn observe_value_change_pair(&mut self, [(s0, change0), (s1, change1)]: [(usize, f64); 2], sensitivity: f64) {
         let x = [change0, change1].map(|change| Self::novelty_exponent(change, sensitivity));
