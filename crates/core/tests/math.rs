@@ -8,7 +8,7 @@
 //! as they are); the goldens' `REC_LAMBDA_BLESS` leaves the table alone, so
 //! blessing them never blesses a change here. Property tests: `exp` is
 //! monotone and non-negative, `|cos| <= 1`. An ignored test writes the
-//! sample of the accuracy figures in `math.rs`.
+//! sample of the accuracy figures in `math/mod.rs`.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -252,7 +252,7 @@ proptest! {
     }
 }
 
-/// The arguments of the accuracy figures in `math.rs`'s documentation, with
+/// The arguments of the accuracy figures in `math/mod.rs`'s documentation, with
 /// our results and the platform's (`f64::exp`, `f64::cos`): run
 /// `REC_LAMBDA_MATH_DUMP=/tmp/math.bin cargo test -p rec-lambda --release --test math -- --ignored dump`
 /// then `python3 scripts/math-table.py accuracy /tmp/math.bin` (a few minutes).
