@@ -303,10 +303,10 @@ impl QLambda {
         // (A constant message: a formatted one grows the step loop.)
         assert!(t.action < n, "the transition's action is not one of the table's actions");
         let pair = t.state * n + t.action;
-        // SAFETY (the rows here, and `pair` and the traced pairs below): the
-        // caller's states are rows of the table and the action is checked
-        // above, so `pair` is in the table; every pair on the trace list was
-        // such a `pair` when it was listed, and only this function lists.
+        // SAFETY: the caller's states are rows of the table. (For `pair` and
+        // the traced pairs below: the action is checked above, so `pair` is
+        // in the table; every pair on the trace list was such a `pair` when
+        // it was listed, and only this function lists.)
         let (values, next_values) = unsafe { (self.row_unchecked(t.state, n), self.row_unchecked(t.next_state, n)) };
         let value = values[t.action];
 
@@ -391,8 +391,7 @@ impl ValueChanges {
 /// [`max_value`] of a row whose first value is not NaN; NaN if it is.
 ///
 /// One `maxsd` fewer a scan than `max_value`, which starts from −∞ so that
-/// it skips every NaN: this one starts from the first value. Over Figure
-/// 2's four policies that is 1568 → 1548 instructions a step. The learning
+/// it skips every NaN: this one starts from the first value. The learning
 /// step takes it as it is: a NaN in Q stays NaN whatever the step makes of
 /// it (an experiment reports it as a numerical error). The greedy choice
 /// falls back to `max_value` where it gives NaN.

@@ -99,21 +99,6 @@ impl Policy for VdbeSoftmax {
         self.explore.select(values, self.epsilon[state], rng)
     }
 
-    // The same without the bounds check (Figure 2's VDBE-Softmax cells: 3
-    // instructions a step).
-    #[inline(always)]
-    unsafe fn select_unchecked<R: Rng + ?Sized>(
-        &mut self,
-        values: &[f64],
-        state: usize,
-        _sensitivity: f64,
-        rng: &mut R,
-    ) -> usize {
-        // SAFETY: `state < self.epsilon.len()`, which is `num_states()` and
-        // cannot change through `&self`, by the caller's promise.
-        self.explore.select(values, unsafe { *self.epsilon.get_unchecked(state) }, rng)
-    }
-
     fn probabilities(&self, values: &[f64], state: usize, _sensitivity: f64, out: &mut [f64]) {
         self.explore.probabilities(values, self.epsilon[state], out);
     }
@@ -131,9 +116,8 @@ impl Policy for VdbeSoftmax {
         self.adapt(state, exp_fast(Self::novelty_exponent(value_change, sensitivity)));
     }
 
-    // Both exponentials at once, with the same bits as one at a time (the
-    // two-goal car, whose trace lists are long: 1216 → 1089 instructions a
-    // step).
+    // Both exponentials at once, with the same bits as one at a time: the
+    // two-goal car's trace lists are long.
     #[inline(always)]
     fn observe_value_change_pair(&mut self, [(s0, change0), (s1, change1)]: [(usize, f64); 2], sensitivity: f64) {
         let x = [change0, change1].map(|change| Self::novelty_exponent(change, sensitivity));
