@@ -8,10 +8,10 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 
-use rec_lambda::env::{
-    ContinuousEnvironment, GridEncoder, MountainCar, StateEncoder, TwoGoalMountainCar, TwoGoalSettings,
-};
+use rec_lambda::env::{ContinuousEnvironment, GridEncoder, MountainCar, StateEncoder, TwoGoalMountainCar};
+use rec_lambda::experiment::Horizon;
 use rec_lambda::run::run_rng;
+use rec_lambda_report::manifest::{MANIFEST_FILE, Manifest, ManifestError, TaskSettings};
 use rec_lambda_sweep::output::q_tables::{POLICY_DIR, TablesConfig, cell_file_name};
 
 /// The tasks a trajectory can be traced on.
@@ -114,18 +114,15 @@ fn from_run(dir: &Path, cell: usize, run: u64) -> Result<(Car, Plan)> {
     if !dir.is_dir() {
         bail!("--from {}: no such directory", dir.display());
     }
-    let manifest_path = dir.join("manifest.json");
-    let text = match std::fs::read_to_string(&manifest_path) {
-        Ok(text) => text,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => bail!(
+    let manifest_path = dir.join(MANIFEST_FILE);
+    let manifest = match Manifest::read(dir) {
+        Err(ManifestError::Read { source, .. }) if source.kind() == std::io::ErrorKind::NotFound => bail!(
             "--from {}: it has no manifest.json, so it is not the output of a finished rec-lambda run (a shard's \
              directory has none: merge the shards first)",
             dir.display()
         ),
-        Err(e) => return Err(e).with_context(|| format!("cannot read {}", manifest_path.display())),
+        read => read?,
     };
-    let manifest: Manifest = serde_json::from_str(&text)
-        .with_context(|| format!("{} is damaged or not a rec-lambda manifest", manifest_path.display()))?;
     let Some(entry) = manifest.cells.get(cell) else {
         bail!(
             "--cell {cell}: {} has {} cells, 0..{}",
@@ -134,32 +131,21 @@ fn from_run(dir: &Path, cell: usize, run: u64) -> Result<(Car, Plan)> {
             manifest.cells.len().saturating_sub(1)
         );
     };
-    let environment = &entry.spec.environment;
-    let kind = environment.get("kind").and_then(|k| k.as_str()).unwrap_or("a custom task");
     let damaged = || format!("{}: cell {cell}'s environment", manifest_path.display());
-    let bins = || -> Result<Vec<usize>> {
-        serde_json::from_value(environment.get("bins").cloned().unwrap_or_default()).with_context(damaged)
-    };
-    let (car, bins) = match kind {
-        "mountain-car" => (Car::Classic(MountainCar::new()), bins()?),
-        "two-goal-mountain-car" => {
-            let settings: TwoGoalSettings =
-                serde_json::from_value(environment.get("settings").cloned().unwrap_or_default())
-                    .with_context(damaged)?;
-            (Car::TwoGoal(TwoGoalMountainCar::new(settings).with_context(damaged)?), bins()?)
+    let (car, bins) = match &entry.spec.environment.settings {
+        TaskSettings::MountainCar { bins } => (Car::Classic(MountainCar::new()), bins.to_vec()),
+        TaskSettings::TwoGoalMountainCar { bins, settings } => {
+            (Car::TwoGoal(TwoGoalMountainCar::new(settings.clone()).with_context(damaged)?), bins.to_vec())
         }
-        other => bail!(
-            "--cell {cell}: the cell's environment.kind is {other}: trace follows the mountain cars only \
-             (mountain-car, two-goal-mountain-car)"
+        TaskSettings::Other => bail!(
+            "--cell {cell}: the cell's environment.kind is {}: trace follows the mountain cars only \
+             (mountain-car, two-goal-mountain-car)",
+            entry.spec.environment.kind
         ),
     };
-    let default_limit = entry
-        .spec
-        .horizon
-        .get("episodes")
-        .and_then(|e| e.get("max_steps"))
-        .and_then(serde_json::Value::as_u64)
-        .with_context(damaged)?;
+    let Horizon::Episodes { max_steps: default_limit, .. } = entry.spec.horizon else {
+        bail!("{}: cell {cell} runs on a mountain car without episodes", manifest_path.display());
+    };
     if run >= manifest.runs {
         bail!("--run {run}: the cell has {} runs, 0..{}", manifest.runs, manifest.runs - 1);
     }
@@ -190,25 +176,6 @@ fn from_run(dir: &Path, cell: usize, run: u64) -> Result<(Car, Plan)> {
         );
     }
     Ok((car, Plan { bins, default_limit, policy: Some((file, Some(run))) }))
-}
-
-/// What `trace --from` reads of a `manifest.json`.
-#[derive(serde::Deserialize)]
-struct Manifest {
-    config_hash: String,
-    runs: u64,
-    cells: Vec<ManifestCell>,
-}
-
-#[derive(serde::Deserialize)]
-struct ManifestCell {
-    spec: ManifestSpec,
-}
-
-#[derive(serde::Deserialize)]
-struct ManifestSpec {
-    environment: serde_json::Value,
-    horizon: serde_json::Value,
 }
 
 fn trace_task<E: ContinuousEnvironment>(mut env: E, plan: &Plan, args: &TraceArgs) -> Result<()> {

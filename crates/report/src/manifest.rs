@@ -1,5 +1,5 @@
 //! `manifest.json` and `timing.json` read back, typed: exactly the fields
-//! the reports use.
+//! the reports and the command line (`plot`, `trace`) use.
 //!
 //! The sweep crate writes the manifest ([`write_results`]) from a borrowed,
 //! write-only view of the experiment, and the cells' specs it holds
@@ -26,10 +26,10 @@
 use std::path::{Path, PathBuf};
 
 use rec_lambda::env::TwoGoalSettings;
-use rec_lambda::experiment::{ControlSpec, PolicySpec};
+use rec_lambda::experiment::{ControlSpec, Horizon, PolicySpec};
 use rec_lambda_sweep::driver::TIMING_FILE;
-use serde::Deserialize;
-use serde::de::DeserializeOwned;
+use serde::de::{DeserializeOwned, Error as _};
+use serde::{Deserialize, Deserializer};
 
 /// The name of the manifest in an output directory.
 pub const MANIFEST_FILE: &str = "manifest.json";
@@ -62,6 +62,11 @@ pub enum ManifestError {
 pub struct Manifest {
     /// The version of rec-lambda that wrote it.
     pub crate_version: String,
+    /// The experiment's name (its file's `name`).
+    pub name: String,
+    /// The hash of the configuration the results belong to, as `parts/`
+    /// and the saved tables record it.
+    pub config_hash: String,
     /// The experiment's seed.
     pub seed: u64,
     /// Runs per cell.
@@ -82,26 +87,64 @@ pub struct ManifestCell {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct CellSettings {
     /// The task.
-    pub environment: TaskSettings,
+    pub environment: Task,
     /// The policy.
     pub policy: PolicySpec,
     /// The exploration control.
     pub control: ControlSpec,
+    /// The length of a run.
+    pub horizon: Horizon,
 }
 
-/// The task of a cell, as far as the reports need it: the two-goal car's
-/// rewards (its optimum depends on them).
+/// The task of a cell (the serialised
+/// [`EnvironmentSpec`](rec_lambda::experiment::EnvironmentSpec)): its kind
+/// and, for the mountain cars, their numbers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Task {
+    /// The task's `environment.kind`: a built-in task's name or a user's.
+    pub kind: String,
+    /// The task's numbers, as far as they are read.
+    pub settings: TaskSettings,
+}
+
+/// The numbers of a cell's task, as far as they are read: the mountain
+/// cars' grids (`trace` follows a saved policy on them) and the two-goal
+/// car's rewards (its optimum depends on them).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(tag = "kind", rename_all = "kebab-case")]
 pub enum TaskSettings {
-    /// The two-goal mountain car, with its numbers.
+    /// Gymnasium's MountainCar-v0 on a grid.
+    MountainCar {
+        /// Grid bins of position and velocity.
+        bins: [usize; 2],
+    },
+    /// The two-goal mountain car on a grid, with its numbers.
     TwoGoalMountainCar {
+        /// Grid bins of position and velocity.
+        bins: [usize; 2],
         /// The task's numbers.
         settings: TwoGoalSettings,
     },
     /// Any other task.
     #[serde(other)]
     Other,
+}
+
+impl<'de> Deserialize<'de> for Task {
+    /// The task's JSON is buffered and read twice: once for its `kind`, once
+    /// as [`TaskSettings`], whose tag it is. (Serde's fallback variant of a
+    /// tagged enum keeps no tag, and an untagged one would also swallow a
+    /// mountain car that lacks a field.)
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        struct Kind {
+            kind: String,
+        }
+        let json = serde_json::Value::deserialize(deserializer)?;
+        let Kind { kind } = Kind::deserialize(&json).map_err(D::Error::custom)?;
+        let settings = TaskSettings::deserialize(&json).map_err(D::Error::custom)?;
+        Ok(Self { kind, settings })
+    }
 }
 
 impl Manifest {
@@ -116,9 +159,9 @@ impl Manifest {
 
     /// The two-goal car's settings of the first cell, if it runs on that car.
     pub fn two_goal_settings(&self) -> Option<&TwoGoalSettings> {
-        match &self.cells.first()?.spec.environment {
-            TaskSettings::TwoGoalMountainCar { settings } => Some(settings),
-            TaskSettings::Other => None,
+        match &self.cells.first()?.spec.environment.settings {
+            TaskSettings::TwoGoalMountainCar { settings, .. } => Some(settings),
+            TaskSettings::MountainCar { .. } | TaskSettings::Other => None,
         }
     }
 }
@@ -152,4 +195,29 @@ impl RunTiming {
 fn read_json<T: DeserializeOwned>(path: &Path) -> Result<T, ManifestError> {
     let text = std::fs::read_to_string(path).map_err(|source| ManifestError::Read { path: path.into(), source })?;
     serde_json::from_str(&text).map_err(|source| ManifestError::Damaged { path: path.into(), source })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn task(json: &str) -> Result<Task, serde_json::Error> {
+        serde_json::from_str(json)
+    }
+
+    #[test]
+    fn a_task_keeps_its_kind_and_reads_the_cars_grids() {
+        let gridworld = task(r#"{"kind": "gridworld", "size": 5}"#).unwrap();
+        assert_eq!((gridworld.kind.as_str(), gridworld.settings), ("gridworld", TaskSettings::Other));
+        let car = task(r#"{"kind": "mountain-car", "bins": [20, 10]}"#).unwrap();
+        assert_eq!(car.settings, TaskSettings::MountainCar { bins: [20, 10] });
+    }
+
+    #[test]
+    fn a_car_without_its_grid_is_an_error_naming_the_field_not_another_task() {
+        let error = task(r#"{"kind": "two-goal-mountain-car", "settings": {}}"#).unwrap_err();
+        assert!(error.to_string().contains("missing field `bins`"), "{error}");
+        let error = task(r#"{"bins": [20, 20]}"#).unwrap_err();
+        assert!(error.to_string().contains("missing field `kind`"), "{error}");
+    }
 }
