@@ -408,6 +408,30 @@ fn plot_names_a_missing_or_unfinished_directory_once() {
 }
 
 #[test]
+fn plot_and_trace_name_the_manifest_field_that_is_missing() {
+    let dir = TempDir::new().unwrap();
+    let file = write_experiment(&dir, TINY);
+    let out = dir.path().join("out");
+    rec_lambda().args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]).assert().success();
+    let manifest_path = out.join("manifest.json");
+    let written = read(&manifest_path);
+    let without = |field: &str| {
+        let mut manifest: serde_json::Value = serde_json::from_str(&written).unwrap();
+        manifest.as_object_mut().unwrap().remove(field).unwrap_or_else(|| panic!("the manifest has {field}"));
+        fs::write(&manifest_path, serde_json::to_string_pretty(&manifest).unwrap()).unwrap();
+    };
+    let names = |field: &str| {
+        predicate::str::contains(manifest_path.display().to_string())
+            .and(predicate::str::contains(format!("missing field `{field}`")))
+    };
+    without("name");
+    rec_lambda().arg("plot").arg(&out).assert().failure().stderr(names("name"));
+    assert!(!out.join("figures").exists());
+    without("config_hash");
+    rec_lambda().args(["trace", "--cell", "0", "--from"]).arg(&out).assert().failure().stderr(names("config_hash"));
+}
+
+#[test]
 fn counts_of_one_are_singular() {
     let dir = TempDir::new().unwrap();
     let file = write_experiment(&dir, TINY);

@@ -1,12 +1,13 @@
 //! `rec-lambda plot`: redraws the figures (and report) of a results
 //! directory, one written by `reproduce` or by `run`.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
 
 use rec_lambda_report::labels::column_label;
+use rec_lambda_report::manifest::Manifest;
 use rec_lambda_report::paper::{self, Paper, Setup};
 use rec_lambda_report::plot::LineFigure;
 use rec_lambda_report::results::ResultsTable;
@@ -55,11 +56,12 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
         );
     }
     let summary = ResultsTable::summary(&args.dir)?;
+    let name = Manifest::read(&args.dir)?.name;
     let runs = summary.number(0, "runs")?;
     let (metric, x) = (column_label(&args.metric, &summary), column_label(&args.x, &summary));
     let mut figure = LineFigure::new(&args.x, &args.metric)
         .series(&args.series)
-        .title(&format!("{}: {metric}", experiment_name(&args.dir)))
+        .title(&format!("{name}: {metric}"))
         .subtitle(&format!("against {x}, {runs} runs; bands: 95% confidence intervals over runs"))
         .x_label(&x)
         .y_label(&metric);
@@ -74,14 +76,4 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
     let files = figure.draw(&summary, &stem)?;
     println!("drew {}", files.iter().map(|f| f.display().to_string()).collect::<Vec<_>>().join(", "));
     Ok(())
-}
-
-/// The experiment's name, from its `manifest.json`; the directory's name if
-/// that cannot be read.
-fn experiment_name(dir: &Path) -> String {
-    std::fs::read_to_string(dir.join("manifest.json"))
-        .ok()
-        .and_then(|text| serde_json::from_str::<serde_json::Value>(&text).ok())
-        .and_then(|manifest| manifest["name"].as_str().map(str::to_string))
-        .unwrap_or_else(|| dir.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned()))
 }
