@@ -2,6 +2,8 @@
 
 use std::path::PathBuf;
 
+use rec_lambda_sweep::driver::DriverError;
+
 use crate::plot::PlotError;
 use crate::results::ResultsError;
 
@@ -11,6 +13,9 @@ pub enum MetaError {
     /// A results file is missing, unreadable, or lacks a column or number.
     #[error(transparent)]
     Results(#[from] ResultsError),
+    /// An experiment's `timing.json` is missing or damaged.
+    #[error(transparent)]
+    Timing(#[from] DriverError),
     /// A figure cannot be drawn.
     #[error(transparent)]
     Plot(#[from] PlotError),

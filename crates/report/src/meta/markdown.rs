@@ -6,6 +6,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use rec_lambda::experiment::MetaParam;
+use rec_lambda_sweep::driver::Timing;
 use rec_lambda_sweep::schema::{Notation, significant};
 
 use super::error::MetaError;
@@ -122,17 +123,15 @@ fn grid_table(md: &mut String, rows: &[GridComparison], symbol: &str) {
 
 /// The summed wall times of every cell of every experiment, from their timing
 /// files (a resumed run keeps the time of the cell's computation).
-fn compute_seconds(dir: &Path, setup: &MetaSetup) -> f64 {
+fn compute_seconds(dir: &Path, setup: &MetaSetup) -> Result<f64, MetaError> {
     let mut total = 0.0;
     for task in &setup.tasks {
         for experiment in &task.experiments {
-            let file = dir.join(&task.name).join(&experiment.dir).join(rec_lambda_sweep::driver::TIMING_FILE);
-            let timing: Option<rec_lambda_sweep::driver::Timing> =
-                fs::read_to_string(&file).ok().and_then(|t| serde_json::from_str(&t).ok());
-            total += timing.map_or(0.0, |t| t.cells.iter().map(|c| c.seconds).sum());
+            let timing = Timing::read(&dir.join(&task.name).join(&experiment.dir))?;
+            total += timing.cells.iter().map(|c| c.seconds).sum::<f64>();
         }
     }
-    total
+    Ok(total)
 }
 
 /// μ_λ of the per-episode variant early and late in the runs, under each
@@ -166,8 +165,8 @@ fn early_mu(task_dir: &Path) -> Result<Vec<String>, MetaError> {
 ///
 /// # Errors
 ///
-/// An experiment's results are missing or incomplete, a figure cannot be drawn, or
-/// the report cannot be written.
+/// An experiment's results or `timing.json` are missing or incomplete, a
+/// figure cannot be drawn, or the report cannot be written.
 pub fn write_report(dir: &Path, setup: &MetaSetup) -> Result<PathBuf, MetaError> {
     let results: Vec<(&TaskSetup, TaskResults)> =
         setup.tasks.iter().map(|t| task_results(dir, t).map(|r| (t, r))).collect::<Result<_, _>>()?;
@@ -181,7 +180,7 @@ pub fn write_report(dir: &Path, setup: &MetaSetup) -> Result<PathBuf, MetaError>
         setup.command,
         env!("CARGO_PKG_VERSION"),
         setup.threads,
-        compute_seconds(dir, setup),
+        compute_seconds(dir, setup)?,
         setup.wall_time_seconds,
     );
     // The headline, from the verdicts.
