@@ -42,7 +42,7 @@ fn run_figure(figure: Paper, dir: &Path, quick: bool, seed: Option<u64>, threads
     if let Some(seed) = seed {
         changes.push(format!("run.seed={seed}"));
     }
-    let rec = run_rec(figure, &dir.join("rec"), &changes, threads)?;
+    let (rec, _) = run_rec(figure, &dir.join("rec"), &changes, threads)?;
     // As many runs as the REC experiment, at most 50 on the car.
     let fixed_runs = match figure {
         Paper::Figure2 => rec.runs,

@@ -17,6 +17,7 @@ use rec_lambda_report::sensitivity::{
     CellKind, Diagnosis, Layout, Plan, Profile, SENSITIVITY_DIR, diagnose, random_overrides, variants, write_report,
 };
 use rec_lambda_sweep::config::Experiment;
+use rec_lambda_sweep::driver::RunReport;
 
 use super::shipped::{RESUME, command, experiment, figure_toml, run_fixed, run_rec};
 use crate::cli::run::execute;
@@ -41,9 +42,9 @@ pub fn reproduce(out: &Path, quick: bool, seed: Option<u64>, threads: usize) -> 
             let mut changes = base.clone();
             changes.extend(variant.set(paper).unwrap_or_default());
             let rec_dir = layout.rec_dir(paper, variant);
-            let rec = run_rec(paper, &rec_dir, &changes, threads)
+            let (rec, rec_run) = run_rec(paper, &rec_dir, &changes, threads)
                 .with_context(|| format!("sensitivity variant {} ({})", variant.name, paper.name()))?;
-            let mut all_resumed = was_resumed(&rec_dir);
+            let mut all_resumed = was_resumed(&rec_run);
             if !variant.shares_fixed(paper) {
                 let fixed_runs = profile.fixed_runs(paper);
                 if variant.is_baseline() || profile.fixed_per_variant(paper) {
@@ -56,8 +57,7 @@ pub fn reproduce(out: &Path, quick: bool, seed: Option<u64>, threads: usize) -> 
                 random_changes.extend(variant.fixed_set(paper));
                 random_changes.push(format!("run.runs={fixed_runs}"));
                 let random = experiment(figure_toml(paper), &random_changes)?;
-                execute(&random, &layout.random_dir(paper, variant), threads, RESUME)?;
-                all_resumed &= was_resumed(&layout.random_dir(paper, variant));
+                all_resumed &= was_resumed(&execute(&random, &layout.random_dir(paper, variant), threads, RESUME)?);
             }
             if all_resumed && !resumed.contains(&variant.name) {
                 resumed.push(variant.name.clone());
@@ -110,11 +110,9 @@ pub fn reproduce(out: &Path, quick: bool, seed: Option<u64>, threads: usize) -> 
     Ok(())
 }
 
-/// Whether the last run into `dir` read every cell back from `parts/`.
-fn was_resumed(dir: &Path) -> bool {
-    let Ok(text) = std::fs::read_to_string(dir.join(rec_lambda_sweep::driver::TIMING_FILE)) else { return false };
-    let Ok(timing) = serde_json::from_str::<serde_json::Value>(&text) else { return false };
-    timing["cells"].as_array().is_some_and(|cells| cells.iter().all(|c| c["computed_now"] == false))
+/// Whether a run read every cell back from `parts/`.
+fn was_resumed(run: &RunReport) -> bool {
+    run.timing.cells.iter().all(|cell| !cell.computed_now)
 }
 
 /// The robot's cells replayed step by step (the report's "where the reward

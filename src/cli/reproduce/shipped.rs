@@ -11,6 +11,7 @@ use rec_lambda::experiment::PolicyKind;
 use rec_lambda_report::meta::MetaTask;
 use rec_lambda_report::paper::{self, Paper};
 use rec_lambda_sweep::config::{Experiment, Override};
+use rec_lambda_sweep::driver::RunReport;
 
 use crate::cli::run::{Options, execute};
 
@@ -45,11 +46,17 @@ pub(super) fn experiment(text: &str, changes: &[String]) -> Result<Experiment> {
     Ok(Experiment::from_toml(text, &overrides)?)
 }
 
-/// Runs `figure`'s shipped experiment file with `changes` into `out`.
-pub(super) fn run_rec(figure: Paper, out: &Path, changes: &[String], threads: usize) -> Result<Experiment> {
+/// Runs `figure`'s shipped experiment file with `changes` into `out`; the
+/// experiment, and what the run did.
+pub(super) fn run_rec(
+    figure: Paper,
+    out: &Path,
+    changes: &[String],
+    threads: usize,
+) -> Result<(Experiment, RunReport)> {
     let rec = experiment(figure_toml(figure), changes)?;
-    execute(&rec, out, threads, RESUME)?;
-    Ok(rec)
+    let report = execute(&rec, out, threads, RESUME)?;
+    Ok((rec, report))
 }
 
 /// Beyond the paper: each policy of `figure` under fixed parameters, on a
