@@ -2,8 +2,8 @@
 
 use toml::Value;
 
-use super::ConfigError;
-use super::keys::number_text;
+use super::error::ConfigError;
+use super::values::number_text;
 
 /// The values one setting takes across an experiment, and whether the user
 /// asked for a sweep (a list or a range, even of one element).
