@@ -12,9 +12,9 @@ use rec_lambda_sweep::config::{ConfigError, Experiment, KEYS, Override};
 use toml::Value;
 
 const SHIPPED: [&str; 3] = [
-    include_str!("../experiments/crawler.toml"),
-    include_str!("../experiments/mountain-car.toml"),
-    include_str!("../experiments/mountain-car-two-goals.toml"),
+    include_str!("../../../experiments/crawler.toml"),
+    include_str!("../../../experiments/mountain-car.toml"),
+    include_str!("../../../experiments/mountain-car-two-goals.toml"),
 ];
 
 /// The only property: no panic (a panic fails the test by itself), and an

@@ -1,7 +1,7 @@
 //! A user's own task runs through the same sweeps, resume and result files
 //! as the built-in ones (`examples/gridworld.rs`).
 
-#[path = "../examples/gridworld.rs"]
+#[path = "../../../examples/gridworld.rs"]
 mod gridworld;
 
 use std::fs;

@@ -3,7 +3,7 @@
 
 use rec_lambda_sweep::config::{Experiment, Override};
 
-const FOUR_POLICIES: &str = include_str!("../experiments/crawler.toml");
+const FOUR_POLICIES: &str = include_str!("../../../experiments/crawler.toml");
 
 fn experiment(text: &str, sets: &[&str]) -> Result<Experiment, String> {
     let overrides: Vec<Override> = sets.iter().map(|s| Override::parse(s).unwrap()).collect();
