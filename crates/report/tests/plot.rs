@@ -1,27 +1,23 @@
-//! Figures drawn from a real results directory written by the binary.
+//! Figures drawn from a real results directory, written by the sweep driver
+//! as `rec-lambda run` writes it.
 
 use std::fs::File;
 use std::path::{Path, PathBuf};
 
-use assert_cmd::Command;
 use rec_lambda_report::plot::{
     Band, FIGURE_HEIGHT, HEATMAP_SIZE, HeatMapLabels, LineFigure, PANEL_WIDTH, PlotError, Runs, heatmap,
 };
 use rec_lambda_report::results::{ResultsError, ResultsTable};
+use rec_lambda_sweep::config::{Experiment, Override};
+use rec_lambda_sweep::driver::{self, NoProgress, RunOptions};
 use tempfile::TempDir;
 
 /// A small crawler experiment: 2 α × 3 λ × 4 policies, 5 runs of 500 steps.
 fn results() -> TempDir {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("crawler");
-    Command::cargo_bin("rec-lambda")
-        .unwrap()
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(["run", "experiments/crawler.toml", "--runs", "5"])
-        .args(["--set", "agent.lambda=[0,0.5,1]", "--set", "run.steps=500", "--out"])
-        .arg(&out)
-        .assert()
-        .success();
+    let sets = ["run.runs=5", "agent.lambda=[0,0.5,1]", "run.steps=500"].map(|s| Override::parse(s).unwrap());
+    let experiment = Experiment::from_toml(include_str!("../../../experiments/crawler.toml"), &sets).unwrap();
+    driver::run(&experiment, &RunOptions::new(dir.path().join("crawler")), &NoProgress).unwrap();
     dir
 }
 
