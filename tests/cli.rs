@@ -140,16 +140,66 @@ fn overrides_accept_lists_ranges_runs_and_seed() {
 
 /// Runs with a broken setting: exit code ≠ 0, a message naming `needle`, no output.
 fn assert_rejected(text: &str, extra: &[&str], needle: &str) {
+    assert_rejected_naming(text, extra, &[needle]);
+}
+
+/// Runs with a broken setting: exit code ≠ 0, a message containing every
+/// one of `needles`, no output.
+fn assert_rejected_naming(text: &str, extra: &[&str], needles: &[&str]) {
     let dir = TempDir::new().unwrap();
     let file = write_experiment(&dir, text);
     let out = dir.path().join("out");
-    rec_lambda()
+    let mut assert = rec_lambda()
         .args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()])
         .args(extra)
         .assert()
-        .failure()
-        .stderr(predicate::str::contains(needle));
-    assert!(!out.exists(), "nothing may be written for a rejected experiment");
+        .failure();
+    for needle in needles {
+        assert = assert.stderr(predicate::str::contains(*needle));
+    }
+    assert!(!out.exists(), "{extra:?}: nothing may be written for a rejected experiment");
+}
+
+/// The shipped two-goal experiment: valid, and checked whole before any run.
+const TWO_GOALS: &str = include_str!("../experiments/mountain-car-two-goals.toml");
+
+/// The library's refusals (crates/sweep/tests/validation.rs, one test per
+/// rule) reach the user whole: the key, the value and what is allowed.
+#[test]
+fn the_binary_refuses_bad_settings_and_writes_nothing() {
+    assert_rejected_naming(
+        &SMALL.replace("lambda = [0.0, 0.9]", "lambda = 1.5"),
+        &[],
+        &["agent.lambda", "1.5", "0 ≤ lambda ≤ 1"],
+    );
+    assert_rejected_naming(
+        &SMALL.replace("alpha = [0.1, 1.0]", "alhpa = [0.1, 1.0]"),
+        &[],
+        &["agent.alhpa", "alpha, gamma, lambda"],
+    );
+    assert_rejected_naming(
+        SMALL,
+        &["--set", "agent.lambda={ from = 0.0, to = 1.0, step = 0 }"],
+        &["agent.lambda.step", "a step > 0"],
+    );
+    assert_rejected_naming(
+        SMALL,
+        &["--set", "exploration.policy=egreedy", "--set", "exploration.control=fixed", "--set", "exploration.value=2"],
+        &["exploration.value", "0 ≤ value ≤ 1"],
+    );
+    assert_rejected_naming(
+        TWO_GOALS,
+        &["--set", "environment.right_goal_reward=1e300"],
+        &["environment.right_goal_reward", "1e100"],
+    );
+    assert_rejected_naming(SMALL, &["--set", "run.runs=0"], &["run.runs", "an integer ≥ 1"]);
+    assert_rejected_naming(
+        SMALL,
+        &["--set", "exploration.policy=softmax", "--set", "rec.softmax.theta_min=-800"],
+        &[
+            "`rec.softmax.theta_min` = -800 is not allowed: use -700 ≤ theta_min ≤ 700 (θ is the log of the τ of softmax)",
+        ],
+    );
 }
 
 #[test]

@@ -1,11 +1,10 @@
 //! Validation: every setting is checked before any run starts, and a bad one
 //! is refused with a message that names the setting (its dotted key), the
-//! value given and what is allowed. One test per rule.
+//! value given and what is allowed. One test per rule. That the binary
+//! refuses them (exit code, the message on stderr, nothing written) is tested
+//! with the command line, in the workspace's `tests/cli.rs`.
 
-use assert_cmd::Command;
-use predicates::prelude::*;
 use rec_lambda_sweep::config::{Experiment, Override};
-use tempfile::TempDir;
 
 /// A valid crawler experiment; each test breaks one setting.
 const CRAWLER: &str = r#"
@@ -459,68 +458,10 @@ fn a_learning_curve_of_too_many_points_is_refused() {
     assert_refused(CRAWLER, &["run.curve_bin=0"], &["`run.curve_bin` = 0 ", "use an integer ≥ 1"]);
 }
 
-// ---------------------------------------------------------------------------
-// Through the binary: exit code ≠ 0, the message on stderr, nothing written
-// ---------------------------------------------------------------------------
-
-fn assert_binary_refuses(text: &str, sets: &[&str], needles: &[&str]) {
-    let dir = TempDir::new().unwrap();
-    let file = dir.path().join("experiment.toml");
-    std::fs::write(&file, text).unwrap();
-    let out = dir.path().join("out");
-    let mut command = Command::cargo_bin("rec-lambda").expect("the binary is built");
-    command.args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
-    for set in sets {
-        command.args(["--set", set]);
-    }
-    let mut assert = command.assert().failure();
-    for needle in needles {
-        assert = assert.stderr(predicate::str::contains(*needle));
-    }
-    assert!(!out.exists(), "{sets:?}: a refused experiment must write nothing");
-}
-
-#[test]
-fn the_binary_refuses_bad_settings_and_writes_nothing() {
-    assert_binary_refuses(
-        &CRAWLER.replace("lambda = 0.9", "lambda = 1.5"),
-        &[],
-        &["agent.lambda", "1.5", "0 ≤ lambda ≤ 1"],
-    );
-    assert_binary_refuses(
-        &CRAWLER.replace("alpha = 0.5", "alhpa = 0.5"),
-        &[],
-        &["agent.alhpa", "alpha, gamma, lambda"],
-    );
-    assert_binary_refuses(
-        CRAWLER,
-        &["agent.lambda={ from = 0.0, to = 1.0, step = 0 }"],
-        &["agent.lambda.step", "a step > 0"],
-    );
-    assert_binary_refuses(
-        CRAWLER,
-        &["exploration.control=fixed", "exploration.value=2"],
-        &["exploration.value", "0 ≤ value ≤ 1"],
-    );
-    assert_binary_refuses(
-        TWO_GOALS,
-        &["environment.right_goal_reward=1e300"],
-        &["environment.right_goal_reward", "1e100"],
-    );
-    assert_binary_refuses(CRAWLER, &["run.runs=0"], &["run.runs", "an integer ≥ 1"]);
-    assert_binary_refuses(
-        CRAWLER,
-        &["exploration.policy=softmax", "rec.softmax.theta_min=-800"],
-        &[
-            "`rec.softmax.theta_min` = -800 is not allowed: use -700 ≤ theta_min ≤ 700 (θ is the log of the τ of softmax)",
-        ],
-    );
-}
-
 #[test]
 fn rec_global_on_a_continuing_task_is_refused() {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/crawler.toml")).unwrap();
-    let set = rec_lambda_sweep::config::Override::parse("exploration.control=rec-global").unwrap();
-    let err = rec_lambda_sweep::config::Experiment::from_toml(&text, &[set]).unwrap_err().to_string();
+    let text = include_str!("../../../experiments/crawler.toml");
+    let set = Override::parse("exploration.control=rec-global").unwrap();
+    let err = Experiment::from_toml(text, &[set]).unwrap_err().to_string();
     assert!(err.contains("exploration.control") && err.contains("rec-global") && err.contains("rec-local"), "{err}");
 }
