@@ -1,21 +1,17 @@
-//! Saved Q tables and greedy policies (`run --save-q`): what they hold, that
-//! they change nothing else, that resume and shards give the same files, and
-//! `trace --from` following them on the run's own grid.
-
-mod common;
-use common::rec_lambda;
+//! Saved Q tables and greedy policies (`RunOptions::save_q`): what they
+//! hold, that they change nothing else, and that resume and shards give the
+//! same files. The binary's `run --save-q` and `trace --from` following the
+//! saved policies are tested with the command line, in the workspace's
+//! `tests/save_q.rs`.
 
 use std::collections::HashMap;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use predicates::prelude::*;
 use tempfile::TempDir;
 
 use rec_lambda::control::ParameterControl;
-use rec_lambda::env::{
-    CrawlingRobot, Environment, GridEncoder, StateEncoder, Tabular, TwoGoalMountainCar, TwoGoalSettings,
-};
+use rec_lambda::env::{CrawlingRobot, Environment, Tabular, TwoGoalMountainCar};
 use rec_lambda::experiment::{CellSpec, EnvironmentSpec, Horizon, LearnerVisitor, with_learner};
 use rec_lambda::policy::Policy;
 use rec_lambda::run::{Learner, run_rng};
@@ -25,13 +21,7 @@ use rec_lambda_sweep::output::q_tables::TablesError;
 
 /// A two-goal car on a 7 × 5 grid (not the default 20 × 20), with optimistic
 /// values, a step limit of 300, two cells; 20 runs are three chunks.
-const CAR: &str = r#"
-name = "car"
-environment = { kind = "two-goal-mountain-car", bins = [7, 5], left_goal_reward = 30.0 }
-agent = { alpha = 0.2, gamma = 1.0, lambda = [0.0, 0.9], q_init = 1.0 }
-exploration = { policy = "egreedy", control = "fixed", value = 0.1 }
-run = { runs = 20, episodes = 6, max_episode_steps = 300 }
-"#;
+const CAR: &str = include_str!("data/q-tables-car.toml");
 
 const CRAWLER: &str = r#"
 name = "crawl"
@@ -294,105 +284,4 @@ fn a_merge_refuses_shards_of_which_only_some_saved_tables() {
     let plain = root.path().join("plain");
     assert!(!driver::merge(&[a, b], &plain).unwrap().tables_merged);
     assert!(!plain.join("q").exists());
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let path = dir.join(name);
-    fs::write(&path, text).unwrap();
-    path
-}
-
-fn stdout(args: &[&str]) -> String {
-    String::from_utf8(rec_lambda().args(args).assert().success().get_output().stdout.clone()).unwrap()
-}
-
-fn fails(args: &[&str], needle: &str) {
-    rec_lambda()
-        .args(args)
-        .assert()
-        .failure()
-        .stderr(predicate::str::contains(needle))
-        .stdout(predicate::str::is_empty());
-}
-
-#[test]
-fn the_cli_saves_tables_and_trace_follows_them_on_the_runs_own_grid() {
-    let dir = TempDir::new().unwrap();
-    let file = write(dir.path(), "car.toml", CAR);
-    let (out, plain) = (dir.path().join("out"), dir.path().join("plain"));
-    let (file, out_s, plain_s) = (file.to_str().unwrap(), out.to_str().unwrap(), plain.to_str().unwrap());
-    rec_lambda()
-        .args(["run", file, "--out", out_s, "--save-q", "--threads", "2"])
-        .assert()
-        .success()
-        .stdout(predicate::str::contains("Q tables and greedy policies"));
-    rec_lambda().args(["run", file, "--out", plain_s]).assert().success();
-    for name in ["summary.csv", "curves.csv", "states.csv", "manifest.json"] {
-        assert_eq!(fs::read(out.join(name)).unwrap(), fs::read(plain.join(name)).unwrap(), "{name}");
-    }
-
-    // Run 5 of cell 1, followed on the 7 × 5 grid with the cell's step limit (300).
-    let trace = stdout(&["trace", "--from", out_s, "--cell", "1", "--run", "5"]);
-    let policy: HashMap<usize, usize> = read_policy(&cell_file(&out, "policy", 1))
-        .into_iter()
-        .filter(|r| r.0 == 5)
-        .map(|(_, state, action)| (state, action))
-        .collect();
-    let settings = TwoGoalSettings { left_goal_reward: 30.0, ..TwoGoalSettings::default() };
-    let grid = GridEncoder::for_environment(&TwoGoalMountainCar::new(settings).unwrap(), &[7, 5]).unwrap();
-    assert_eq!(grid.num_states(), 35);
-    let rows: Vec<Vec<&str>> = trace.lines().skip(1).map(|l| l.split(',').collect()).collect();
-    assert_eq!(rows[0], ["0", "-0.5", "0", "", "", "false"]);
-    assert!(rows.len() <= 301, "the cell's own step limit");
-    let mut states = std::collections::HashSet::new();
-    for pair in rows.windows(2) {
-        let at: Vec<f64> = pair[0][1..3].iter().map(|x| x.parse().unwrap()).collect();
-        let state = grid.encode(&at);
-        states.insert(state);
-        assert_eq!(pair[1][3].parse::<usize>().unwrap(), policy[&state], "step {}", pair[1][0]);
-    }
-    assert!(states.len() > 1);
-    // The same file through --policy, with the grid given.
-    let via_file = stdout(&[
-        "trace",
-        "--env",
-        "two-goal-mountain-car",
-        "--bins",
-        "7,5",
-        "--max-steps",
-        "300",
-        "--policy",
-        cell_file(&out, "policy", 1).to_str().unwrap(),
-        "--run",
-        "5",
-    ]);
-    // The default two-goal car differs only in the left goal's reward: the same path.
-    let without_rewards = |text: &str| -> Vec<String> {
-        text.lines().map(|l| l.split(',').enumerate().filter(|&(i, _)| i != 4).map(|(_, f)| f).collect()).collect()
-    };
-    assert_eq!(without_rewards(&via_file), without_rewards(&trace));
-
-    // Bad input, named.
-    let missing = dir.path().join("nowhere");
-    fails(&["trace", "--from", missing.to_str().unwrap(), "--cell", "0"], "no such directory");
-    fails(&["trace", "--from", out_s, "--cell", "2"], "--cell 2: ");
-    fails(&["trace", "--from", out_s, "--cell", "2"], "has 2 cells, 0..1");
-    fails(&["trace", "--from", out_s, "--cell", "0", "--run", "20"], "--run 20: the cell has 20 runs, 0..19");
-    fails(&["trace", "--from", plain_s, "--cell", "0"], "run without --save-q");
-    fs::remove_file(cell_file(&out, "policy", 0)).unwrap();
-    fails(&["trace", "--from", out_s, "--cell", "0"], "cell-00000.csv is missing");
-    let shard = dir.path().join("shard");
-    rec_lambda().args(["run", file, "--out", shard.to_str().unwrap(), "--shard", "1/2", "--save-q"]).assert().success();
-    fails(&["trace", "--from", shard.to_str().unwrap(), "--cell", "0"], "no manifest.json");
-    fails(&["trace", "--from", out_s], "--cell");
-    fails(&["trace", "--env", "mountain-car", "--run", "1", "--actions", "1"], "--run");
-
-    let crawl_file = write(dir.path(), "crawl.toml", CRAWLER);
-    let crawl = dir.path().join("crawl");
-    rec_lambda()
-        .args(["run", crawl_file.to_str().unwrap(), "--out", crawl.to_str().unwrap(), "--save-q"])
-        .assert()
-        .success();
-    fails(&["trace", "--from", crawl.to_str().unwrap(), "--cell", "0"], "environment.kind is crawler");
-    fails(&["trace", "--from", crawl.to_str().unwrap(), "--cell", "0"], "mountain cars only");
 }
