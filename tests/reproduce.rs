@@ -1,4 +1,5 @@
-//! `rec-lambda reproduce all --quick` and `rec-lambda plot`, end to end.
+//! `rec-lambda reproduce all --quick`, `reproduce meta --quick`, `reproduce
+//! sensitivity --quick` and `rec-lambda plot`, end to end.
 
 mod common;
 use common::rec_lambda;
@@ -6,6 +7,7 @@ use common::rec_lambda;
 use std::fs;
 use std::path::Path;
 
+use rec_lambda_report::sensitivity::{MATRIX_STEM, Plan, Profile, SENSITIVITY_DIR, variants};
 use tempfile::TempDir;
 
 /// Every PNG under `dir`, with its bytes.
@@ -181,4 +183,51 @@ fn quick_meta_reproduction_reports_every_goal_and_draws_its_figures() {
         assert_eq!(png_size(&bytes), size, "{png}");
         assert!(report.contains(&format!("(figures/{png})")), "report does not show {png}");
     }
+}
+
+#[test]
+fn quick_sensitivity_runs_every_variant_and_writes_the_report_and_matrix() {
+    let dir = TempDir::new().unwrap();
+    let out = dir.path().to_str().unwrap();
+    rec_lambda().args(["reproduce", "sensitivity", "--quick", "--out", out]).assert().success();
+    let root = dir.path().join(SENSITIVITY_DIR);
+    let report = fs::read_to_string(root.join("report.md")).unwrap();
+    assert!(report.starts_with("# Sensitivity of the findings"));
+    assert!(report.lines().nth(2).is_some_and(|l| l.starts_with("**Headline.**")), "the headline comes first");
+    for claim in [
+        "Robot, α = 0.1: the higher λ, the better, for every policy.",
+        "Robot, α = 1.0: better than α = 0.1 overall.",
+        "Robot, α = 1.0: λ matters little.",
+        "Robot, α = 1.0: VDBE-Softmax is a bit better than the others.",
+        "REC-local is robust: results depend little on which policy it adapts.",
+        "Mountain car: the higher λ, the more greedy the behaviour and the more episodes end at the left goal.",
+        "Mountain car: for MBE traces hurt.",
+        "Mountain car: VDBE-Softmax improves for 0.3 < λ < 0.5.",
+        "Mountain car: VDBE-Softmax degrades as λ → 1.",
+    ] {
+        let row = report.lines().find(|l| l.starts_with(&format!("| {claim} |")));
+        let row = row.unwrap_or_else(|| panic!("no table row for {claim}"));
+        // The claim, two counts, then one mark per variant: one bar more than cells.
+        assert_eq!(row.matches('|').count(), 4 + variants(Profile::Quick).len(), "{claim}: {row}");
+    }
+    for section in [
+        "## Does REC-local learn at all on the robot at α = 0.1?",
+        "### Why REC-local at α = 0.1 scores below random",
+        "## Absolute levels in every variant",
+        "## REC against the best, the median and the worst fixed value",
+    ] {
+        assert!(report.contains(section), "the report lacks {section}");
+    }
+    let (width, height) = png_size(&fs::read(root.join("figures").join(format!("{MATRIX_STEM}.png"))).unwrap());
+    assert!(width > 1000 && height > 500);
+    assert!(root.join("figures").join(format!("{MATRIX_STEM}.svg")).exists());
+    let plan: Plan = serde_json::from_str(&fs::read_to_string(root.join("plan.json")).unwrap()).unwrap();
+    assert_eq!((plan.profile, plan.invocations), (Profile::Quick, 1));
+
+    // A second invocation reads every result back and counts itself.
+    rec_lambda().args(["reproduce", "sensitivity", "--quick", "--out", out]).assert().success();
+    let again: Plan = serde_json::from_str(&fs::read_to_string(root.join("plan.json")).unwrap()).unwrap();
+    assert_eq!(again.invocations, 2);
+    assert_eq!(again.resumed.len(), again.variants.len(), "{:?}", again.resumed);
+    assert!(again.total_wall_seconds >= plan.total_wall_seconds);
 }

@@ -1,16 +1,13 @@
-//! `rec-lambda reproduce sensitivity`: the report on synthetic results where
-//! one claim flips in one variant (a checker that printed the same verdict
-//! everywhere fails here), bad input, and `--quick` end to end.
-
-mod common;
-use common::rec_lambda;
+//! The sensitivity report on synthetic results where one claim flips in one
+//! variant (a checker that printed the same verdict everywhere fails here),
+//! bad input, and the variants. `rec-lambda reproduce sensitivity --quick`
+//! end to end is tested with the command line, in the workspace's
+//! `tests/reproduce.rs`.
 
 use std::fs;
 use std::path::Path;
 
-use rec_lambda_report::sensitivity::{
-    Choice, MATRIX_STEM, Overrides, Plan, Profile, SENSITIVITY_DIR, Variant, variants, write_report,
-};
+use rec_lambda_report::sensitivity::{Choice, MATRIX_STEM, Overrides, Plan, Profile, Variant, variants, write_report};
 use tempfile::TempDir;
 
 /// One synthetic two-goal-car summary row: (policy, λ, mean return, left-goal rate).
@@ -180,51 +177,4 @@ fn the_variants_change_one_choice_each_and_only_rec_settings_share_the_fixed_swe
             }
         }
     }
-}
-
-#[test]
-fn quick_sensitivity_runs_every_variant_and_writes_the_report_and_matrix() {
-    let dir = TempDir::new().unwrap();
-    let out = dir.path().to_str().unwrap();
-    rec_lambda().args(["reproduce", "sensitivity", "--quick", "--out", out]).assert().success();
-    let root = dir.path().join(SENSITIVITY_DIR);
-    let report = fs::read_to_string(root.join("report.md")).unwrap();
-    assert!(report.starts_with("# Sensitivity of the findings"));
-    assert!(report.lines().nth(2).is_some_and(|l| l.starts_with("**Headline.**")), "the headline comes first");
-    for claim in [
-        "Robot, α = 0.1: the higher λ, the better, for every policy.",
-        "Robot, α = 1.0: better than α = 0.1 overall.",
-        "Robot, α = 1.0: λ matters little.",
-        "Robot, α = 1.0: VDBE-Softmax is a bit better than the others.",
-        "REC-local is robust: results depend little on which policy it adapts.",
-    ]
-    .iter()
-    .chain(&OTHERS)
-    .chain(&[DEGRADES])
-    {
-        let row = table_row(&report, claim);
-        // claim, two counts, then one mark per variant.
-        assert_eq!(row.len(), 3 + variants(Profile::Quick).len(), "{claim}");
-    }
-    for section in [
-        "## Does REC-local learn at all on the robot at α = 0.1?",
-        "### Why REC-local at α = 0.1 scores below random",
-        "## Absolute levels in every variant",
-        "## REC against the best, the median and the worst fixed value",
-    ] {
-        assert!(report.contains(section), "the report lacks {section}");
-    }
-    let png = fs::read(root.join("figures").join(format!("{MATRIX_STEM}.png"))).unwrap();
-    let reader = png::Decoder::new(std::io::Cursor::new(png)).read_info().expect("a valid PNG");
-    assert!(reader.info().width > 1000 && reader.info().height > 500);
-    assert!(root.join("figures").join(format!("{MATRIX_STEM}.svg")).exists());
-    let plan: Plan = serde_json::from_str(&fs::read_to_string(root.join("plan.json")).unwrap()).unwrap();
-    assert_eq!((plan.profile, plan.invocations), (Profile::Quick, 1));
-
-    // A second invocation reads every result back and counts itself.
-    rec_lambda().args(["reproduce", "sensitivity", "--quick", "--out", out]).assert().success();
-    let again: Plan = serde_json::from_str(&fs::read_to_string(root.join("plan.json")).unwrap()).unwrap();
-    assert_eq!(again.invocations, 2);
-    assert_eq!(again.resumed.len(), again.variants.len(), "{:?}", again.resumed);
-    assert!(again.total_wall_seconds >= plan.total_wall_seconds);
 }
