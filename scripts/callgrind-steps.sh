@@ -16,7 +16,9 @@
 #   fig2-cell Figure 2's alpha = 1, lambda = 0.9 cell: experiments/crawler.toml itself (reward
 #             noise 1, runs of 5000 steps) with --set, from 2 and 6 runs, so each run's start is
 #             counted: the workload of the C version that set the goals
-# Environment: TASKS (default "crawler two-goal"; add learned, fig2-cell), POLICIES (default all
+#   fig2-cells all of Figure 2's cells of the policy (42: alpha = 0.1 and 1, every lambda), from 2
+#             and 6 runs a cell: the average step of the whole experiment
+# Environment: TASKS (default "crawler two-goal"; add learned, fig2-cell, fig2-cells), POLICIES (default all
 # four).
 set -euo pipefail
 
@@ -48,13 +50,15 @@ experiment() {
     esac
 }
 
-# count TASK POLICY LENGTH: prints "instructions agent_steps" (fig2-cell: LENGTH runs).
+# count TASK POLICY LENGTH: prints "instructions agent_steps" (fig2-cell, fig2-cells: LENGTH runs).
 count() {
     local dir=$work/$1-$2-$3
     mkdir -p "$dir"
     local args
     if [[ $1 == fig2-cell ]]; then
         args=("$figure2" --runs "$3" --set agent.alpha=1.0 --set agent.lambda=0.9 --set "exploration.policy=$2")
+    elif [[ $1 == fig2-cells ]]; then
+        args=("$figure2" --runs "$3" --set "exploration.policy=$2")
     else
         experiment "$1" "$2" "$3" >"$dir/x.toml"
         args=("$dir/x.toml")
@@ -71,7 +75,7 @@ printf '%-10s %-13s %s\n' task policy "instructions per step"
 for task in $TASKS; do
     case $task in
     crawler | learned) short=100000 long=300000 ;;
-    fig2-cell) short=2 long=6 ;;
+    fig2-cell | fig2-cells) short=2 long=6 ;;
     *) short=100 long=300 ;;
     esac
     for policy in $POLICIES; do
