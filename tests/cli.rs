@@ -534,3 +534,25 @@ fn counts_of_one_are_singular() {
         .success()
         .stdout(predicate::str::contains("tiny: merged 1 shard (1 cell x 1 run) -> "));
 }
+
+/// A `summary.csv` with a header and no rows is refused with the file, what
+/// is missing and the fix: an error, not a panic.
+#[test]
+fn plot_refuses_an_empty_summary() {
+    let dir = TempDir::new().unwrap();
+    let file = write_experiment(&dir, TINY);
+    let out = dir.path().join("out");
+    rec_lambda().args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]).assert().success();
+    let summary = out.join("summary.csv");
+    let header = fs::read_to_string(&summary).unwrap().lines().next().unwrap().to_string();
+    fs::write(&summary, header + "\n").unwrap();
+    rec_lambda()
+        .arg("plot")
+        .arg(&out)
+        .assert()
+        .code(1)
+        .stderr(predicate::str::contains(format!("{} has a header and no rows", summary.display())))
+        .stderr(predicate::str::contains("rerun `rec-lambda run`"))
+        .stderr(predicate::str::contains("panicked").not());
+    assert!(!out.join("figures").exists());
+}

@@ -52,6 +52,27 @@ pub enum ResultsError {
         /// The cell's text.
         value: String,
     },
+    /// A results file with a header and no data rows: no cell of its
+    /// experiment finished, or the file was cut short.
+    #[error(
+        "{path} has a header and no rows: no cell of its experiment has finished; rerun `rec-lambda run` (or \
+         `rec-lambda reproduce`) into its directory to write the results"
+    )]
+    NoRows {
+        /// The file.
+        path: PathBuf,
+    },
+    /// A data row asked for that the table does not have (a lookup in a
+    /// table with fewer rows than the caller expected).
+    #[error("{path} has {rows} data rows, not the row {row} asked for")]
+    MissingRow {
+        /// The file.
+        path: PathBuf,
+        /// The data row asked for (0 is the first row after the header).
+        row: usize,
+        /// The rows the table has.
+        rows: usize,
+    },
     /// A cell of the `policy` column that names no policy.
     #[error("{path}, row {row}, column `policy`: `{value}` is not a policy (the policies: {})", policy_names())]
     UnknownPolicy {
@@ -116,13 +137,31 @@ impl ResultsTable {
         Self::from_reader(path, file)
     }
 
-    /// Reads `summary.csv` from the results directory `dir`.
+    /// Reads `summary.csv` from the results directory `dir`. A summary has
+    /// a row per finished cell, so one without rows is refused: every
+    /// report reads its first row, and none can say anything about it.
     ///
     /// # Errors
     ///
-    /// As [`read`](Self::read).
+    /// As [`read`](Self::read); [`ResultsError::NoRows`]: the file has a
+    /// header and no rows.
+    ///
+    /// ```
+    /// use rec_lambda_report::results::{ResultsError, ResultsTable};
+    ///
+    /// let dir = std::env::temp_dir().join("rec-lambda-results-summary-doc");
+    /// std::fs::create_dir_all(&dir).unwrap();
+    /// std::fs::write(dir.join("summary.csv"), "policy,mean\n").unwrap();
+    /// let error = ResultsTable::summary(&dir).unwrap_err();
+    /// assert!(matches!(error, ResultsError::NoRows { .. }));
+    /// assert!(error.to_string().contains("rerun `rec-lambda run`"));
+    /// ```
     pub fn summary(dir: impl AsRef<Path>) -> Result<Self, ResultsError> {
-        Self::read(dir.as_ref().join("summary.csv"))
+        let table = Self::read(dir.as_ref().join("summary.csv"))?;
+        if table.is_empty() {
+            return Err(ResultsError::NoRows { path: table.path });
+        }
+        Ok(table)
     }
 
     /// Reads `curves.csv` from the results directory `dir`.
@@ -217,26 +256,35 @@ impl ResultsTable {
     ///
     /// # Errors
     ///
-    /// [`ResultsError::MissingColumn`]: the header has no `column`.
+    /// [`ResultsError::MissingColumn`]: the header has no `column`;
+    /// [`ResultsError::MissingRow`]: the table has no row `row` (a results
+    /// file cut short is bad input, not a bug, so it is an error here
+    /// rather than a panic).
     ///
-    /// # Panics
+    /// ```
+    /// use rec_lambda_report::results::{ResultsError, ResultsTable};
     ///
-    /// If `row >= self.len()`, like slice indexing.
+    /// let table = ResultsTable::parse("s.csv", "policy,mean\n")?;
+    /// let error = table.text(0, "mean").unwrap_err();
+    /// assert!(matches!(error, ResultsError::MissingRow { row: 0, rows: 0, .. }));
+    /// # Ok::<(), ResultsError>(())
+    /// ```
     pub fn text(&self, row: usize, column: &str) -> Result<&str, ResultsError> {
         let index = self.column_index(column)?;
-        Ok(&self.rows[row][index])
+        let cells = self.rows.get(row).ok_or_else(|| ResultsError::MissingRow {
+            path: self.path.clone(),
+            row,
+            rows: self.rows.len(),
+        })?;
+        Ok(&cells[index])
     }
 
     /// The number in `column` of data row `row` (`NaN` and `inf` are numbers).
     ///
     /// # Errors
     ///
-    /// [`ResultsError::MissingColumn`]: the header has no `column`;
-    /// [`ResultsError::NotANumber`]: the cell is not a number.
-    ///
-    /// # Panics
-    ///
-    /// If `row >= self.len()`, like slice indexing.
+    /// As [`text`](Self::text); [`ResultsError::NotANumber`]: the cell is
+    /// not a number.
     ///
     /// ```
     /// use rec_lambda_report::results::{ResultsError, ResultsTable};
@@ -261,11 +309,8 @@ impl ResultsTable {
     /// # Errors
     ///
     /// The table has no `policy` column ([`ResultsError::MissingColumn`]), or
-    /// the cell names no policy ([`ResultsError::UnknownPolicy`]).
-    ///
-    /// # Panics
-    ///
-    /// If `row >= self.len()`, like slice indexing.
+    /// the cell names no policy ([`ResultsError::UnknownPolicy`]); as
+    /// [`text`](Self::text) for a missing row.
     ///
     /// ```
     /// use rec_lambda::experiment::PolicyKind;
