@@ -231,3 +231,54 @@ fn quick_sensitivity_runs_every_variant_and_writes_the_report_and_matrix() {
     assert_eq!(again.resumed.len(), again.variants.len(), "{:?}", again.resumed);
     assert!(again.total_wall_seconds >= plan.total_wall_seconds);
 }
+
+/// `plot` of a reproduction with a fixed sweep deleted refuses, naming the
+/// sweep and the command that makes it, and leaves the last report and
+/// figures as they were; a redraw removes a figure of an earlier report
+/// that the new one does not draw, and only files under names it writes.
+#[test]
+fn plot_refuses_an_incomplete_reproduction_and_removes_only_its_own_stale_figures() {
+    use predicates::prelude::*;
+
+    let dir = TempDir::new().unwrap();
+    rec_lambda().args(["reproduce", "all", "--quick", "--out", dir.path().to_str().unwrap()]).assert().success();
+
+    let fig3 = dir.path().join("fig3");
+    fs::remove_dir_all(fig3.join("fixed-softmax")).unwrap();
+    let (figures, report) = (pngs(&fig3.join("figures")), fs::read(fig3.join("report.md")).unwrap());
+    let command = format!("rec-lambda reproduce fig3 --quick --out {}", dir.path().display());
+    rec_lambda()
+        .args(["plot", fig3.to_str().unwrap()])
+        .assert()
+        .code(1)
+        .stderr(predicate::str::contains(
+            "fixed-softmax/summary.csv: the fixed-parameter sweep of softmax is not there",
+        ))
+        .stderr(predicate::str::contains(command))
+        .stderr(predicate::str::contains("panicked").not());
+    assert!(figures == pngs(&fig3.join("figures")), "the figures were left as they were");
+    assert_eq!(report, fs::read(fig3.join("report.md")).unwrap());
+
+    let figures = dir.path().join("fig2/figures");
+    let stale = ["fig2-curves-lambda-0.25.png", "fig2-curves-lambda-0.25.svg", "fig2-mu-egreedy.svg"];
+    let foreign = ["notes.png", "fig2-curves-lambda-mine.png", "fig2-reward-vs-lambda.png.bak", "fig3-fixed-mbe.png"];
+    fs::remove_file(figures.join("fig2-mu-egreedy.svg")).unwrap();
+    fs::create_dir(figures.join("fig2-fixed-softmax-old.svg")).unwrap();
+    for name in stale.iter().chain(&foreign) {
+        fs::write(figures.join(name), "not a figure of this report").unwrap();
+    }
+    // The heat map of ε-Greedy is no longer drawn once its states are gone.
+    let states = dir.path().join("fig2/rec/states.csv");
+    let text = fs::read_to_string(&states).unwrap();
+    let kept: String = text.lines().filter(|l| !l.contains(",egreedy,")).map(|l| format!("{l}\n")).collect();
+    fs::write(&states, kept).unwrap();
+    rec_lambda().args(["plot", dir.path().join("fig2").to_str().unwrap()]).assert().success();
+    for name in stale.iter().chain(&["fig2-mu-egreedy.png"]) {
+        assert!(!figures.join(name).exists(), "{name} is stale and was left");
+    }
+    for name in foreign {
+        assert_eq!(fs::read_to_string(figures.join(name)).unwrap(), "not a figure of this report", "{name}");
+    }
+    assert!(figures.join("fig2-fixed-softmax-old.svg").is_dir() && figures.join("fig2-mu-mbe.png").exists());
+    assert!(!fs::read_to_string(dir.path().join("fig2/report.md")).unwrap().contains("fig2-mu-egreedy"));
+}

@@ -17,7 +17,7 @@ use rec_lambda_sweep::schema::{END, MEAN, RUNS, SEM};
 use crate::claims::{self, Claim, Point, Verdict, compare};
 use crate::manifest::{Manifest, ManifestError, RunTiming};
 use crate::plot::{Band, HeatMapLabels, LineFigure, PlotError, Runs, heatmap};
-use crate::results::{ResultsError, ResultsTable};
+use crate::results::{ResultsError, ResultsTable, same_value};
 
 /// Which of the paper's figures.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -133,6 +133,25 @@ pub enum ReportError {
         /// Why.
         source: std::io::Error,
     },
+    /// A reproduction directory without every result its report shows (a
+    /// fixed-parameter sweep deleted, a summary missing settings): a
+    /// report over part of the grid would read as the whole.
+    #[error(
+        "{dir} lacks results the report needs, so no report or figure was written (those there are left as they \
+         were): {missing}. Make them with `{command} --out {parent}`, which runs what is missing and writes the \
+         report again",
+        dir = dir.display(),
+        missing = missing.join("; "),
+        parent = dir.parent().map_or_else(|| ".".into(), |p| p.display().to_string())
+    )]
+    Incomplete {
+        /// The reproduction directory.
+        dir: PathBuf,
+        /// What is missing, one entry per results file.
+        missing: Vec<String>,
+        /// The command that made the directory (its `setup.json`).
+        command: String,
+    },
     /// Writing the report.
     #[error("cannot write {path}")]
     Io {
@@ -167,13 +186,174 @@ fn fixed_dir(dir: &Path, policy: PolicyKind) -> PathBuf {
     dir.join(format!("fixed-{}", policy.name()))
 }
 
-/// Draws every figure of `paper` from `dir` into `dir/figures/`.
+/// Figure 3's metrics against λ: the column, its axis label, and the name
+/// in the figure's file.
+const FIGURE3_METRICS: [(&str, &str, &str); 3] = [
+    (MEAN, "mean return per episode", "return"),
+    ("right_goal_rate", "fraction of episodes ending at the right goal", "right-goal"),
+    ("left_goal_rate", "fraction of episodes ending at the left goal", "left-goal"),
+];
+
+/// The names (in the figure files) of `paper`'s metrics drawn against λ.
+fn metric_names(paper: Paper) -> &'static [&'static str] {
+    match paper {
+        Paper::Figure2 => &["reward"],
+        Paper::Figure3 => &["return", "right-goal", "left-goal"],
+    }
+}
+
+/// The file stem of a metric against λ.
+fn metric_stem(paper: Paper, name: &str) -> String {
+    format!("{}-{name}-vs-lambda", paper.name())
+}
+
+/// The file stem of the learning curves at `lambda` (as the summary writes it).
+fn curves_stem(paper: Paper, lambda: &str) -> String {
+    format!("{}-curves-lambda-{lambda}", paper.name())
+}
+
+/// The file stem of `policy`'s fixed-parameter figure.
+fn fixed_stem(paper: Paper, policy: PolicyKind) -> String {
+    format!("{}-fixed-{}", paper.name(), policy.name())
+}
+
+/// The file stem of Figure 2's heat map of `metric` (`mu`, `epsilon`) for `policy`.
+fn heat_map_stem(metric: &str, policy: PolicyKind) -> String {
+    format!("fig2-{metric}-{}", policy.name())
+}
+
+/// The per-state maps drawn as heat maps.
+const HEAT_MAP_METRICS: [&str; 2] = ["mu", "epsilon"];
+
+/// Whether `file` (a name in `figures/`) is one that [`draw_figures`]
+/// writes for `paper` under some results: a PNG or SVG under one of the
+/// stems above. Only such files are removed as stale, so a file a user put
+/// there is never touched.
+fn is_figure_file(paper: Paper, file: &str) -> bool {
+    let Some(stem) = file.strip_suffix(".png").or_else(|| file.strip_suffix(".svg")) else {
+        return false;
+    };
+    let heat_maps = match paper {
+        Paper::Figure2 => &HEAT_MAP_METRICS[..],
+        Paper::Figure3 => &[],
+    };
+    metric_names(paper).iter().any(|name| stem == metric_stem(paper, name))
+        || stem.strip_prefix(&curves_stem(paper, "")).is_some_and(|lambda| lambda.parse::<f64>().is_ok())
+        || PolicyKind::ALL.into_iter().any(|policy| {
+            stem == fixed_stem(paper, policy) || heat_maps.iter().any(|&m| stem == heat_map_stem(m, policy))
+        })
+}
+
+/// Removes from `figures_dir` every figure file of `paper` (see
+/// [`is_figure_file`]) not among `drawn`: after a redraw, a figure the new
+/// report does not show (a heat map whose states are gone, curves at a λ no
+/// longer swept) must not sit beside it as if it did.
+fn remove_stale_figures(figures_dir: &Path, paper: Paper, drawn: &[PathBuf]) -> Result<(), ReportError> {
+    let read_error = |source| ReportError::Read { path: figures_dir.into(), source };
+    for entry in fs::read_dir(figures_dir).map_err(read_error)? {
+        let entry = entry.map_err(read_error)?;
+        let path = entry.path();
+        // `file_type` does not follow links: a link is not a file we wrote.
+        let is_file = entry.file_type().map_err(read_error)?.is_file();
+        let ours = entry.file_name().to_str().is_some_and(|name| is_figure_file(paper, name));
+        if is_file && ours && !drawn.contains(&path) {
+            fs::remove_file(&path).map_err(|source| ReportError::Io { path: path.clone(), source })?;
+        }
+    }
+    Ok(())
+}
+
+/// What the reproduction directory `dir` lacks for a full report, one entry
+/// per results file: a fixed-parameter sweep (`fixed-<policy>/summary.csv`)
+/// that is absent, or a summary without a row for some setting of the grid
+/// it is part of. REC's grid is every policy at every α and λ of
+/// `rec/summary.csv`; a fixed sweep's is every value of [`fixed_grid`] at
+/// every α of REC and every λ of the fixed sweeps together.
+///
+/// # Errors
+///
+/// A summary that is there cannot be read, has no rows, or lacks the
+/// `policy`, `alpha`, `lambda` or `value` column.
+pub fn missing_results(dir: &Path) -> Result<Vec<String>, ResultsError> {
+    let rec = ResultsTable::summary(dir.join("rec"))?;
+    let alphas = rec.distinct("alpha")?;
+    let mut missing = Vec::new();
+    let mut fixed = Vec::new();
+    for (policy, fixed_dir) in fixed_dirs(dir) {
+        if fixed_dir.join("summary.csv").exists() {
+            fixed.push((policy, ResultsTable::summary(&fixed_dir)?));
+        } else {
+            missing.push(format!(
+                "{}: the fixed-parameter sweep of {} is not there",
+                fixed_dir.join("summary.csv").display(),
+                policy.name()
+            ));
+        }
+    }
+    let names: Vec<String> = PolicyKind::ALL.iter().map(|p| p.name().to_string()).collect();
+    let rec_grid = [("policy", names), ("alpha", alphas.clone()), ("lambda", rec.distinct("lambda")?)];
+    missing.extend(missing_rows(&rec, &rec_grid)?);
+    let mut fixed_lambdas: Vec<String> = Vec::new();
+    for (_, table) in &fixed {
+        for lambda in table.distinct("lambda")? {
+            if !fixed_lambdas.iter().any(|l| same_value(l, &lambda)) {
+                fixed_lambdas.push(lambda);
+            }
+        }
+    }
+    for (policy, table) in &fixed {
+        let values = fixed_grid(*policy).iter().map(f64::to_string).collect();
+        let grid = [("alpha", alphas.clone()), ("lambda", fixed_lambdas.clone()), ("value", values)];
+        missing.extend(missing_rows(table, &grid)?);
+    }
+    Ok(missing)
+}
+
+/// The settings of the product of `grid` (columns and their values) that
+/// `table` has no row for, as one entry naming the file, how many of how
+/// many, and the first; `None` when it has them all.
+fn missing_rows(table: &ResultsTable, grid: &[(&str, Vec<String>)]) -> Result<Option<String>, ResultsError> {
+    let mut settings: Vec<Vec<(&str, &str)>> = vec![Vec::new()];
+    for (column, values) in grid {
+        settings = settings
+            .iter()
+            .flat_map(|s| values.iter().map(move |v| [s.as_slice(), &[(*column, v.as_str())]].concat()))
+            .collect();
+    }
+    let mut absent = Vec::new();
+    for setting in &settings {
+        let mut rows = table.clone();
+        for (column, value) in setting {
+            rows = rows.filter(column, value)?;
+        }
+        if rows.is_empty() {
+            absent.push(setting);
+        }
+    }
+    Ok(absent.first().map(|first| {
+        let first: Vec<String> = first.iter().map(|(c, v)| format!("{c} = {v}")).collect();
+        format!(
+            "{} has no row for {} of its {} settings (the first: {})",
+            table.path().display(),
+            absent.len(),
+            settings.len(),
+            first.join(", ")
+        )
+    }))
+}
+
+/// Draws every figure of `paper` from `dir` into `dir/figures/` (a fixed
+/// sweep that is not there is not drawn: [`write_report`] checks first that
+/// all are), and removes the figure files of `paper` it did not draw this
+/// time, so none from earlier results is left beside the new ones. Only
+/// PNG and SVG files under the names this function writes are removed.
 ///
 /// # Errors
 ///
 /// A results file of `dir` is missing, unreadable or lacks a column or
 /// number a figure needs ([`ReportError::Results`]); a figure cannot be drawn
-/// or written ([`ReportError::Plot`]).
+/// or written ([`ReportError::Plot`]); `dir/figures/` cannot be listed
+/// ([`ReportError::Read`]) or a stale figure removed ([`ReportError::Io`]).
 pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError> {
     let rec = dir.join("rec");
     let summary = ResultsTable::summary(&rec)?;
@@ -182,8 +362,9 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
     let lambdas = summary.distinct("lambda")?;
     let figures_dir = dir.join("figures");
     let mut figures = Vec::new();
+    let mut drawn = Vec::new();
     let mut draw = |figure: LineFigure, table: &ResultsTable, stem: &str, caption: String| -> Result<(), ReportError> {
-        figure.draw(table, &figures_dir.join(stem))?;
+        drawn.extend(figure.draw(table, &figures_dir.join(stem))?);
         figures.push(Figure { png: format!("figures/{stem}.png"), caption });
         Ok(())
     };
@@ -203,7 +384,7 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
             draw(
                 figure,
                 &summary,
-                "fig2-reward-vs-lambda",
+                &metric_stem(paper, "reward"),
                 "Figure 2: average reward per step against λ, one panel per α.".into(),
             )?;
             for lambda in [&first_lambda, &last_lambda] {
@@ -217,21 +398,11 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
                     .subtitle(&curve_setup)
                     .x_label("step")
                     .y_label("reward per step, bins of 100 steps");
-                draw(
-                    figure,
-                    &curves,
-                    &format!("fig2-curves-lambda-{lambda}"),
-                    format!("Learning curves at λ = {lambda}."),
-                )?;
+                draw(figure, &curves, &curves_stem(paper, lambda), format!("Learning curves at λ = {lambda}."))?;
             }
         }
         Paper::Figure3 => {
-            let metrics = [
-                (MEAN, "mean return per episode", "return"),
-                ("right_goal_rate", "fraction of episodes ending at the right goal", "right-goal"),
-                ("left_goal_rate", "fraction of episodes ending at the left goal", "left-goal"),
-            ];
-            for (metric, label, stem) in metrics {
+            for (metric, label, stem) in FIGURE3_METRICS {
                 let title = format!("Two-goal car, REC-global: {stem} against λ");
                 let figure = LineFigure::new("lambda", metric)
                     .series("policy")
@@ -240,7 +411,7 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
                     .x_label("λ (trace decay)")
                     .y_label(label);
                 let caption = format!("Figure 3: {label} against λ, with 95% confidence bands.");
-                draw(figure, &summary, &format!("fig3-{stem}-vs-lambda"), caption)?;
+                draw(figure, &summary, &metric_stem(paper, stem), caption)?;
             }
             for lambda in [&first_lambda, &last_lambda] {
                 let title = format!("Two-goal car, REC-global, λ = {lambda}: learning curves");
@@ -252,12 +423,7 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
                     .subtitle(&curve_setup)
                     .x_label("episode")
                     .y_label("return per episode");
-                draw(
-                    figure,
-                    &curves,
-                    &format!("fig3-curves-lambda-{lambda}"),
-                    format!("Learning curves at λ = {lambda}."),
-                )?;
+                draw(figure, &curves, &curves_stem(paper, lambda), format!("Learning curves at λ = {lambda}."))?;
             }
         }
     }
@@ -283,17 +449,24 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
             Paper::Figure3 => figure,
         };
         let caption = format!("Beyond the paper: {name} with a fixed {symbol}, one line per value.");
-        draw(figure, &fixed, &format!("{}-fixed-{name}", paper.name()), caption)?;
+        draw(figure, &fixed, &fixed_stem(paper, policy), caption)?;
     }
     match paper {
-        Paper::Figure2 => figures.extend(draw_heat_maps(dir, &summary, &last_lambda)?),
+        Paper::Figure2 => figures.extend(draw_heat_maps(dir, &summary, &last_lambda, &mut drawn)?),
         Paper::Figure3 => {}
     }
+    remove_stale_figures(&figures_dir, paper, &drawn)?;
     Ok(figures)
 }
 
-/// μ(s) of every policy and VDBE's ε(s) on the robot's 5 × 5 grid, at α = 1 and the largest λ.
-fn draw_heat_maps(dir: &Path, summary: &ResultsTable, lambda: &str) -> Result<Vec<Figure>, ReportError> {
+/// μ(s) of every policy and VDBE's ε(s) on the robot's 5 × 5 grid, at α = 1
+/// and the largest λ; the files written are added to `drawn`.
+fn draw_heat_maps(
+    dir: &Path,
+    summary: &ResultsTable,
+    lambda: &str,
+    drawn: &mut Vec<PathBuf>,
+) -> Result<Vec<Figure>, ReportError> {
     let states = ResultsTable::read(dir.join("rec").join("states.csv"))?;
     let alpha = summary.distinct("alpha")?.last().cloned().unwrap_or_default();
     let mut figures = Vec::new();
@@ -310,8 +483,8 @@ fn draw_heat_maps(dir: &Path, summary: &ResultsTable, lambda: &str) -> Result<Ve
         };
         // VDBE-Softmax also learns ε(s).
         let maps = match policy {
-            PolicyKind::VdbeSoftmax => vec![("mu", mu.as_str()), ("epsilon", "VDBE's ε(s)")],
-            PolicyKind::Egreedy | PolicyKind::Softmax | PolicyKind::Mbe => vec![("mu", mu.as_str())],
+            PolicyKind::VdbeSoftmax => vec![(HEAT_MAP_METRICS[0], mu.as_str()), (HEAT_MAP_METRICS[1], "VDBE's ε(s)")],
+            PolicyKind::Egreedy | PolicyKind::Softmax | PolicyKind::Mbe => vec![(HEAT_MAP_METRICS[0], mu.as_str())],
         };
         for (metric, label) in maps {
             let values: Vec<f64> = (0..25).map(|r| rows.number(r, metric)).collect::<Result<_, _>>()?;
@@ -321,8 +494,8 @@ fn draw_heat_maps(dir: &Path, summary: &ResultsTable, lambda: &str) -> Result<Ve
                 rows: "row (elbow joint; UP decreases)".into(),
                 cols: "column (arm joint; LEFT decreases)".into(),
             };
-            let stem = format!("fig2-{metric}-{name}");
-            heatmap(&values, 5, 5, &labels, &dir.join("figures").join(&stem))?;
+            let stem = heat_map_stem(metric, policy);
+            drawn.extend(heatmap(&values, 5, 5, &labels, &dir.join("figures").join(&stem))?);
             figures
                 .push(Figure { png: format!("figures/{stem}.png"), caption: format!("Heat map: {label} of {name}.") });
         }
@@ -526,16 +699,26 @@ pub struct Setup {
     pub fixed_note: String,
 }
 
-/// Draws the figures, checks the claims and writes `dir/report.md`.
+/// Draws the figures, checks the claims and writes `dir/report.md`, once
+/// [`missing_results`] finds every result the report shows.
 ///
 /// # Errors
 ///
-/// As [`draw_figures`] and [`check_claims`]; `dir/rec/manifest.json`, or
+/// [`ReportError::Incomplete`]: some results are missing (nothing is
+/// written then); as [`draw_figures`] and [`check_claims`]; `dir/rec/manifest.json`, or
 /// the run's timing (`timing.json`, in older directories the manifest),
 /// cannot be read or lacks a field the report states
 /// ([`ReportError::Manifest`]); `dir/report.md` cannot be written
 /// ([`ReportError::Io`]).
 pub fn write_report(dir: &Path, paper: Paper, setup: &Setup) -> Result<PathBuf, ReportError> {
+    // Refused rather than written with the gap flagged: a partial report
+    // would replace the last complete one (and its figures) with less,
+    // and be read, once copied elsewhere, as covering the whole grid;
+    // refusing leaves the last report and its figures as they were.
+    let missing = missing_results(dir)?;
+    if !missing.is_empty() {
+        return Err(ReportError::Incomplete { dir: dir.into(), missing, command: setup.command.clone() });
+    }
     let figures = draw_figures(dir, paper)?;
     let claims = check_claims(dir, paper)?;
     let rec = ResultsTable::summary(dir.join("rec"))?;
