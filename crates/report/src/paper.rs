@@ -194,11 +194,14 @@ const FIGURE3_METRICS: [(&str, &str, &str); 3] = [
     ("left_goal_rate", "fraction of episodes ending at the left goal", "left-goal"),
 ];
 
+/// The name in Figure 2's file of its one metric against λ.
+const FIGURE2_METRIC: &str = "reward";
+
 /// The names (in the figure files) of `paper`'s metrics drawn against λ.
-fn metric_names(paper: Paper) -> &'static [&'static str] {
+fn metric_names(paper: Paper) -> Vec<&'static str> {
     match paper {
-        Paper::Figure2 => &["reward"],
-        Paper::Figure3 => &["return", "right-goal", "left-goal"],
+        Paper::Figure2 => vec![FIGURE2_METRIC],
+        Paper::Figure3 => FIGURE3_METRICS.iter().map(|&(_, _, name)| name).collect(),
     }
 }
 
@@ -384,7 +387,7 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
             draw(
                 figure,
                 &summary,
-                &metric_stem(paper, "reward"),
+                &metric_stem(paper, FIGURE2_METRIC),
                 "Figure 2: average reward per step against λ, one panel per α.".into(),
             )?;
             for lambda in [&first_lambda, &last_lambda] {
