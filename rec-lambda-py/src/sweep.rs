@@ -7,7 +7,7 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 use rec_lambda_sweep::config::{Override, reference_markdown};
-use rec_lambda_sweep::driver::{self, Progress, RunOptions, Shard};
+use rec_lambda_sweep::driver::{self, MAX_SHARDS, Progress, RunOptions, Shard};
 
 use crate::convert::{self, to_table, to_toml};
 
@@ -108,7 +108,9 @@ pub fn run_experiment<'py>(
             let (i, n): (usize, usize) = shard
                 .extract()
                 .map_err(|_| PyTypeError::new_err("shard is \"I/N\" or a pair (I, N) with 1 ≤ I ≤ N"))?;
-            Shard::new(i, n).ok_or_else(|| PyValueError::new_err(format!("shard ({i}, {n}): use 1 ≤ I ≤ N")))?
+            Shard::new(i, n).ok_or_else(|| {
+                PyValueError::new_err(format!("shard ({i}, {n}): use 1 ≤ I ≤ N ≤ {MAX_SHARDS} (the most shards)"))
+            })?
         };
         options = options.shard(shard);
     }

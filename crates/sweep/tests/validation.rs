@@ -258,7 +258,9 @@ fn a_missing_required_setting_is_named() {
     assert_refused(
         &CRAWLER.replace("steps = 100", ""),
         &[],
-        &["missing setting `run.steps`: required for continuing tasks (Steps per run of a continuing task (crawler))"],
+        &[
+            "missing setting `run.steps`: required for continuing tasks (Steps per run of a continuing task (crawler); at most 10^12",
+        ],
     );
     assert_refused(
         CRAWLER,
@@ -464,4 +466,58 @@ fn rec_global_on_a_continuing_task_is_refused() {
     let set = Override::parse("exploration.control=rec-global").unwrap();
     let err = Experiment::from_toml(text, &[set]).unwrap_err().to_string();
     assert!(err.contains("exploration.control") && err.contains("rec-global") && err.contains("rec-local"), "{err}");
+}
+
+/// `run.runs = 10^12` aborted in the driver (a range per chunk of 8 runs,
+/// 2 TB, allocated before the first run) and `2^63 - 1` panicked with a
+/// capacity overflow: both are refused when the file is read.
+#[test]
+fn more_runs_than_a_cell_can_hold_are_refused() {
+    for runs in ["1000000000000", "9223372036854775807", "1000001"] {
+        assert_refused(
+            CRAWLER,
+            &[&format!("run.runs={runs}")],
+            &[&format!("`run.runs` = {runs} "), "at most 1000000 runs per cell"],
+        );
+    }
+    let most = Override::parse("run.runs=1000000").unwrap();
+    assert_eq!(Experiment::from_toml(CRAWLER, &[most]).unwrap().runs, rec_lambda_sweep::config::MAX_RUNS);
+}
+
+/// `run.max_episode_steps = 10^18` on a task whose goal is never reached ran
+/// for ever: a run may take at most 10^12 steps, however they are counted.
+#[test]
+fn runs_longer_than_can_be_finished_are_refused() {
+    assert_refused(
+        TWO_GOALS,
+        &["run.max_episode_steps=1000000000000000000"],
+        &[
+            "`run.max_episode_steps` = 1000000000000000000 ",
+            "max_episode_steps ≤ 333333333333",
+            "the 3 episodes of a run take at most 1000000000000 steps",
+        ],
+    );
+    assert_refused(
+        TWO_GOALS,
+        &["run.episodes=2000000000000", "run.curve_bin=10000000"],
+        &["`run.episodes` = 2000000000000 ", "episodes ≤ 1000000000000"],
+    );
+    assert_refused(
+        CRAWLER,
+        &["run.steps=1000000000001", "run.curve_bin=1000000"],
+        &["`run.steps` = 1000000000001 ", "steps ≤ 1000000000000", "never split"],
+    );
+    let most = ["run.episodes=1000", "run.max_episode_steps=1000000000"].map(|s| Override::parse(s).unwrap());
+    assert!(Experiment::from_toml(TWO_GOALS, &most).is_ok());
+}
+
+/// `--shard 1/18446744073709551615` spun for ever planning the work; a
+/// shard count above `MAX_SHARDS` is not a shard.
+#[test]
+fn more_shards_than_the_most_are_refused() {
+    use rec_lambda_sweep::driver::{MAX_SHARDS, Shard};
+    let message = "1/18446744073709551615".parse::<Shard>().unwrap_err().to_string();
+    assert!(message.contains("`1/18446744073709551615`") && message.contains("1 ≤ I ≤ N ≤ 10000"), "{message}");
+    assert!(Shard::new(1, MAX_SHARDS + 1).is_none());
+    assert_eq!(Shard::new(MAX_SHARDS, MAX_SHARDS).map(|s| s.count()), Some(MAX_SHARDS));
 }

@@ -39,7 +39,9 @@ pub use environments::{
     BINS, CustomEntry, CustomEnvironment, CustomSpec, ENVIRONMENT_KIND, EnvironmentDecl, EnvironmentKind,
     EnvironmentSpec, EnvironmentVisitor, MAX_REWARD_SCALE, MAX_STATE_ACTION_PAIRS, REWARD_NOISE_SD, TWO_GOAL_SETTINGS,
 };
-pub use horizon::{CURVE_BIN, HORIZON_SETTINGS, Horizon, MAX_CURVE_POINTS, MAX_EPISODE_STEPS, RUN_EPISODES, RUN_STEPS};
+pub use horizon::{
+    CURVE_BIN, HORIZON_SETTINGS, Horizon, MAX_CURVE_POINTS, MAX_EPISODE_STEPS, MAX_RUN_STEPS, RUN_EPISODES, RUN_STEPS,
+};
 pub use job::RunObserver;
 pub use meta::{META_SECTION, MetaDecl, MetaParam, MetaSlot, MetaSpec};
 pub use numerical::{NumericalError, check_learner};

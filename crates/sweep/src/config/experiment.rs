@@ -7,13 +7,13 @@ use std::collections::{BTreeMap, BTreeSet};
 use toml::Value;
 
 use rec_lambda::experiment::{
-    AGENT_ALPHA, AGENT_GAMMA, AGENT_LAMBDA, CellSpec, ENVIRONMENT_KIND, EXPLORATION_CONTROL, EXPLORATION_POLICY,
-    MetricNames, Registry, metric_names,
+    AGENT_ALPHA, AGENT_GAMMA, AGENT_LAMBDA, CHUNK_RUNS, CellSpec, ENVIRONMENT_KIND, EXPLORATION_CONTROL,
+    EXPLORATION_POLICY, MetricNames, Registry, metric_names,
 };
 use rec_lambda::settings::{Lookup, Setting, SettingError, SettingValue};
 
 use super::error::ConfigError;
-use super::keys::{NAME, RUNS, SEED};
+use super::keys::{MAX_RUNS, NAME, RUNS, SEED};
 use super::overrides::Override;
 use super::sweep::Axis;
 use super::{keys, sweep, values};
@@ -93,6 +93,16 @@ impl Experiment {
         }
         let runs = single(&RUNS).ok_or(ConfigError::Missing { key: RUNS.path.into() })?;
         let runs = values::as_u64(RUNS.path, runs)?;
+        if runs > MAX_RUNS {
+            return Err(ConfigError::invalid(
+                RUNS.path,
+                &runs.to_string(),
+                &format!(
+                    "at most {MAX_RUNS} runs per cell (every chunk of {CHUNK_RUNS} runs keeps its statistics in \
+                     memory while the cell runs)"
+                ),
+            ));
+        }
         let seed = single(&SEED).map_or(Ok(keys::DEFAULT_SEED), |v| values::as_u64(SEED.path, v))?;
         let columns = Self::columns(&axes);
         let used = RefCell::new(BTreeSet::new());

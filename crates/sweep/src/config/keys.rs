@@ -24,9 +24,19 @@ pub const RUNS: Setting = Setting {
     ty: SettingType::Count,
     sweepable: false,
     default: "required",
-    doc: "Independent runs per cell.",
+    doc: "Independent runs per cell; at most 10^6: the statistics of every 8 runs are kept in memory while the cell runs.",
     read_by: "",
 };
+
+/// The most runs a cell may have (`run.runs`). A cell's runs are computed
+/// in chunks of [`CHUNK_RUNS`](rec_lambda::experiment::CHUNK_RUNS), and
+/// every chunk's statistics are held in memory until the cell is folded
+/// (and a cell split across shards stores each chunk's in its part): at a
+/// kilobyte or more a chunk even for the smallest task, 10⁶ runs make
+/// 125 000 chunks, over 100 MB for one cell, where 10¹² runs would take
+/// terabytes before the first run. 10⁶ runs already put the standard
+/// error of a mean a thousand times below the spread of one run.
+pub const MAX_RUNS: u64 = 1_000_000;
 
 /// `run.seed`.
 pub const SEED: Setting = Setting {

@@ -41,6 +41,6 @@ mod values;
 
 pub use error::ConfigError;
 pub use experiment::{Cell, Experiment};
-pub use keys::{KEYS, NAME, RUNS, SEED, keys, reference_markdown, reference_markdown_with};
+pub use keys::{KEYS, MAX_RUNS, NAME, RUNS, SEED, keys, reference_markdown, reference_markdown_with};
 pub use overrides::Override;
 pub use sweep::Axis;

@@ -62,7 +62,7 @@ mod timing;
 pub use error::DriverError;
 pub use lock::DirLock;
 pub use merge::{MergeReport, merge};
-pub use options::{InvalidShard, RunOptions, Shard};
+pub use options::{InvalidShard, MAX_SHARDS, RunOptions, Shard};
 pub use progress::{NoProgress, Progress};
 pub use run::{RunReport, run};
 pub use timing::{CellTiming, TIMING_FILE, Timing};

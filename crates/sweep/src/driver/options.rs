@@ -14,6 +14,7 @@ use std::str::FromStr;
 /// let shard: Shard = "2/8".parse()?;
 /// assert_eq!((shard.index(), shard.count()), (2, 8));
 /// assert!("9/8".parse::<Shard>().is_err());
+/// assert!("1/10001".parse::<Shard>().is_err()); // more than MAX_SHARDS
 /// # Ok::<(), rec_lambda_sweep::driver::InvalidShard>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -22,10 +23,20 @@ pub struct Shard {
     count: usize,
 }
 
+/// The most shards the work may be split into. Each shard is a process,
+/// usually a machine, with an output directory of its own, and `merge` takes
+/// every one of them on its command line: 10 000 directories of 40 bytes
+/// fill 400 kB of the 2 MB that Linux allows a command line. Planning the
+/// work costs cells × shards steps when there are fewer cells than shards,
+/// so this bound also keeps it under 10⁸ (an unbounded count spins for ever
+/// before any work).
+pub const MAX_SHARDS: usize = 10_000;
+
 impl Shard {
-    /// Shard `index` (1-based) of `count`: `None` unless 1 ≤ index ≤ count.
+    /// Shard `index` (1-based) of `count`: `None` unless 1 ≤ index ≤ count
+    /// ≤ [`MAX_SHARDS`].
     pub fn new(index: usize, count: usize) -> Option<Self> {
-        (1..=count).contains(&index).then_some(Self { index, count })
+        ((1..=count).contains(&index) && count <= MAX_SHARDS).then_some(Self { index, count })
     }
 
     /// The 1-based index.
@@ -47,7 +58,7 @@ impl fmt::Display for Shard {
 
 /// Text that is not a shard `I/N`.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("`{text}`: use I/N with 1 ≤ I ≤ N, e.g. 2/8")]
+#[error("`{text}`: use I/N with 1 ≤ I ≤ N ≤ {MAX_SHARDS} (the most shards), e.g. 2/8")]
 pub struct InvalidShard {
     /// The text given.
     pub text: String,
