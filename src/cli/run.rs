@@ -1,11 +1,15 @@
 //! `rec-lambda run`: an experiment file in, result files out.
 //!
 //! The work is [`rec_lambda_sweep::driver::run`]'s; this module reads the
-//! arguments, draws the progress bar and prints the summary line and the
+//! arguments, shows the progress (a bar, or a line a minute outside a terminal) and prints the summary line and the
 //! command that draws the figures.
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Condvar, Mutex};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
@@ -119,14 +123,14 @@ pub fn thread_count(threads: Option<usize>) -> Result<usize> {
 }
 
 /// Runs `experiment` on `threads` threads into `out` ([`driver::run`]) with
-/// a progress bar, and prints a summary line.
+/// progress (see `Bar`), and prints a summary line.
 pub fn execute(experiment: &Experiment, out: &Path, threads: usize, options: Options) -> Result<RunReport> {
     let mut run_options = RunOptions::new(out).threads(threads).force(options.force);
     run_options.shard = options.shard;
     execute_options(experiment, &run_options)
 }
 
-/// Runs `experiment` as `options` say ([`driver::run`]) with a progress bar,
+/// Runs `experiment` as `options` say ([`driver::run`]) with progress (`Bar`),
 /// and prints a summary line (and, with `save_q`, where the tables went).
 pub fn execute_options(experiment: &Experiment, options: &RunOptions) -> Result<RunReport> {
     let out = options.out.as_path();
@@ -176,33 +180,143 @@ pub fn execute_options(experiment: &Experiment, options: &RunOptions) -> Result<
     Ok(report)
 }
 
-/// The terminal's progress bar over runs (hidden when stderr is not a terminal).
-struct Bar(ProgressBar);
+/// How often a run outside a terminal says that it is alive.
+const HEARTBEAT: Duration = Duration::from_secs(60);
+
+/// The progress of a run: a bar over runs on a terminal; elsewhere (a log
+/// file, CI, a batch job), where a bar cannot be drawn, a line on stderr
+/// every [`HEARTBEAT`], so that a run that takes long is visibly alive.
+enum Bar {
+    Terminal(ProgressBar),
+    Lines(Heartbeat),
+}
 
 impl Bar {
     fn new() -> Self {
         if !std::io::stderr().is_terminal() {
-            return Self(ProgressBar::hidden());
+            return Self::Lines(Heartbeat::new(HEARTBEAT, Arc::new(|line: &str| eprintln!("{line}"))));
         }
         let bar = ProgressBar::no_length();
         bar.set_style(
             ProgressStyle::with_template("{elapsed_precise} [{wide_bar}] {pos}/{len} runs, eta {eta}")
                 .expect("the template is valid"),
         );
-        Self(bar)
+        Self::Terminal(bar)
     }
 }
 
 impl Progress for Bar {
-    fn start(&self, _items: usize, runs: u64) {
-        self.0.set_length(runs);
+    fn start(&self, items: usize, runs: u64) {
+        match self {
+            Self::Terminal(bar) => bar.set_length(runs),
+            Self::Lines(heartbeat) => heartbeat.start(items, runs),
+        }
     }
 
     fn runs_done(&self, runs: u64) {
-        self.0.inc(runs);
+        match self {
+            Self::Terminal(bar) => bar.inc(runs),
+            Self::Lines(heartbeat) => heartbeat.runs_done(runs),
+        }
     }
 
     fn finish(&self) {
-        self.0.finish_and_clear();
+        match self {
+            Self::Terminal(bar) => bar.finish_and_clear(),
+            Self::Lines(heartbeat) => heartbeat.finish(),
+        }
+    }
+}
+
+/// Where a [`Heartbeat`] writes its lines.
+type LineSink = Arc<dyn Fn(&str) + Send + Sync>;
+
+/// A line `HH:MM:SS D/N runs done` every `every`, from a thread of its own
+/// between `start` and `finish`: a single run may take hours without
+/// finishing one, so the lines cannot wait for the runs' reports.
+struct Heartbeat {
+    every: Duration,
+    line: LineSink,
+    state: Arc<BeatState>,
+    thread: Mutex<Option<JoinHandle<()>>>,
+}
+
+/// What the heartbeat's thread shares with the workers.
+#[derive(Default)]
+struct BeatState {
+    done: AtomicU64,
+    total: AtomicU64,
+    /// Set by `finish`; the condition variable wakes the thread for it.
+    stopped: Mutex<bool>,
+    wake: Condvar,
+}
+
+impl Heartbeat {
+    fn new(every: Duration, line: LineSink) -> Self {
+        Self { every, line, state: Arc::default(), thread: Mutex::new(None) }
+    }
+}
+
+impl Progress for Heartbeat {
+    fn start(&self, _items: usize, runs: u64) {
+        self.state.total.store(runs, Ordering::Relaxed);
+        let (every, line, state) = (self.every, Arc::clone(&self.line), Arc::clone(&self.state));
+        let started = Instant::now();
+        let beat = std::thread::spawn(move || {
+            let mut stopped = state.stopped.lock().expect("no holder panics");
+            loop {
+                let (guard, wait) =
+                    state.wake.wait_timeout_while(stopped, every, |stopped| !*stopped).expect("no holder panics");
+                stopped = guard;
+                if !wait.timed_out() {
+                    return;
+                }
+                let seconds = started.elapsed().as_secs();
+                let (done, total) = (state.done.load(Ordering::Relaxed), state.total.load(Ordering::Relaxed));
+                line(&format!(
+                    "{:02}:{:02}:{:02} {done}/{total} runs done",
+                    seconds / 3600,
+                    seconds / 60 % 60,
+                    seconds % 60
+                ));
+            }
+        });
+        *self.thread.lock().expect("no holder panics") = Some(beat);
+    }
+
+    fn runs_done(&self, runs: u64) {
+        self.state.done.fetch_add(runs, Ordering::Relaxed);
+    }
+
+    fn finish(&self) {
+        *self.state.stopped.lock().expect("no holder panics") = true;
+        self.state.wake.notify_all();
+        if let Some(beat) = self.thread.lock().expect("no holder panics").take() {
+            beat.join().expect("the heartbeat does not panic");
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Outside a terminal a run says it is alive while it works, and stops
+    /// saying so when it finishes.
+    #[test]
+    fn a_heartbeat_reports_the_runs_done_until_the_end() {
+        let lines = Arc::new(Mutex::new(Vec::<String>::new()));
+        let sink = Arc::clone(&lines);
+        let heartbeat =
+            Heartbeat::new(Duration::from_millis(20), Arc::new(move |l: &str| sink.lock().unwrap().push(l.into())));
+        heartbeat.start(1, 10);
+        heartbeat.runs_done(3);
+        std::thread::sleep(Duration::from_millis(200));
+        heartbeat.finish();
+        let seen = lines.lock().unwrap().clone();
+        assert!(!seen.is_empty() && seen.iter().all(|l| l.starts_with("00:00:00 ")), "{seen:?}");
+        assert!(seen.last().unwrap().ends_with(" 3/10 runs done"), "{seen:?}");
+        std::thread::sleep(Duration::from_millis(100));
+        assert_eq!(lines.lock().unwrap().len(), seen.len(), "no line after finish");
     }
 }
