@@ -39,7 +39,7 @@ pub struct RunArgs {
     /// Override a setting, e.g. --set agent.lambda=0.9 or --set "agent.lambda=[0, 0.5, 1]". Repeatable.
     #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
     overrides: Vec<String>,
-    /// Run only shard I of N (1 ≤ I ≤ N) of the work; combine the shards with `rec-lambda merge`.
+    /// Run only shard I of N (1 ≤ I ≤ N ≤ 10000) of the work; combine the shards with `rec-lambda merge`.
     #[arg(long, value_name = "I/N")]
     shard: Option<Shard>,
     /// Discard results of a different configuration found in the output directory.

@@ -370,13 +370,18 @@ fn a_sweep_of_more_cells_than_usize_is_an_error_not_an_overflow() {
     assert!(err.to_string().contains("at most 1000000 cells"), "{err}");
 }
 
-/// Total agent steps of an accepted experiment overflowed `u64` in a sum.
+/// Total agent steps of an accepted experiment overflowed `u64` in a sum:
+/// the most runs of the longest runs, over 100 values of λ, make over 10^20
+/// steps.
 #[test]
 fn total_steps_saturate_instead_of_overflowing() {
-    let max = i64::MAX.to_string();
-    let experiment =
-        crawler_with(&[&format!("run.runs={max}"), &format!("run.steps={max}"), &format!("run.curve_bin={max}")])
-            .unwrap();
+    let experiment = crawler_with(&[
+        &format!("run.runs={}", rec_lambda_sweep::config::MAX_RUNS),
+        &format!("run.steps={}", rec_lambda::experiment::MAX_RUN_STEPS),
+        "run.curve_bin=1000000",
+        "agent.lambda={ from = 0.0, to = 0.99, step = 0.01 }",
+    ])
+    .unwrap();
     assert_eq!(experiment.total_steps(), u64::MAX);
 }
 
