@@ -178,18 +178,28 @@ def test_experiment_errors(tmp_path):
         run_experiment(42, progress=False)
 
 
+# A valid experiment of one small cell, for the size limits below.
+TINY_EXPERIMENT = {
+    "name": "x",
+    "environment": {"kind": "crawler"},
+    "agent": {"alpha": 0.5, "gamma": 0.9, "lambda": 0.5},
+    "exploration": {"policy": "egreedy", "control": "fixed", "value": 0.1},
+    "run": {"runs": 2, "steps": 10},
+}
+
+
 @pytest.mark.parametrize("runs", [10**12, 2**63 - 1])
 def test_more_runs_than_a_cell_can_hold(tmp_path, runs):
     # 10**12 runs killed the interpreter (a 2 TB allocation), 2**63 - 1
     # raised a PanicException, which `except Exception` does not catch.
-    base = {
-        "name": "x",
-        "environment": {"kind": "crawler"},
-        "agent": {"alpha": 0.5, "gamma": 0.9, "lambda": 0.5},
-        "exploration": {"policy": "egreedy", "control": "fixed", "value": 0.1},
-        "run": {"runs": 2, "steps": 10},
-    }
     out = tmp_path / "out"
     with pytest.raises(ValueError, match=f"`run.runs` = {runs} is not allowed: use at most 1000000 runs per cell"):
-        run_experiment(base, runs=runs, out=out, progress=False)
+        run_experiment(TINY_EXPERIMENT, runs=runs, out=out, progress=False)
     assert not out.exists()
+
+
+@pytest.mark.parametrize("shard", ["1/18446744073709551615", (1, 2**64 - 1), (1, 10001)])
+def test_more_shards_than_the_most(tmp_path, shard):
+    # --shard 1/18446744073709551615 spun for ever planning the work.
+    with pytest.raises(ValueError, match="1 ≤ I ≤ N ≤ 10000"):
+        run_experiment(TINY_EXPERIMENT, shard=shard, out=tmp_path / "out", progress=False)
