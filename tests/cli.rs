@@ -33,6 +33,14 @@ fn write_experiment(dir: &TempDir, text: &str) -> std::path::PathBuf {
     path
 }
 
+/// Runs [`TINY`] into `dir/out`, which it returns.
+fn run_tiny(dir: &TempDir) -> std::path::PathBuf {
+    let file = write_experiment(dir, TINY);
+    let out = dir.path().join("out");
+    rec_lambda().args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]).assert().success();
+    out
+}
+
 fn read(path: &Path) -> String {
     fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
@@ -484,9 +492,7 @@ fn run_prints_the_command_that_draws_its_figures() {
 #[test]
 fn plot_and_trace_name_the_manifest_field_that_is_missing() {
     let dir = TempDir::new().unwrap();
-    let file = write_experiment(&dir, TINY);
-    let out = dir.path().join("out");
-    rec_lambda().args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]).assert().success();
+    let out = run_tiny(&dir);
     let manifest_path = out.join("manifest.json");
     let written = read(&manifest_path);
     let without = |field: &str| {
@@ -540,9 +546,7 @@ fn counts_of_one_are_singular() {
 #[test]
 fn plot_refuses_an_empty_summary() {
     let dir = TempDir::new().unwrap();
-    let file = write_experiment(&dir, TINY);
-    let out = dir.path().join("out");
-    rec_lambda().args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]).assert().success();
+    let out = run_tiny(&dir);
     let summary = out.join("summary.csv");
     let header = fs::read_to_string(&summary).unwrap().lines().next().unwrap().to_string();
     fs::write(&summary, header + "\n").unwrap();
