@@ -614,3 +614,26 @@ fn runs_longer_than_can_be_finished_are_refused() {
         &["`run.max_episode_steps` = 1000000000000000000 is not allowed", "max_episode_steps ≤ 1000000000000"],
     );
 }
+
+/// `run` into a directory holding `q/` and `policy/` folders it did not
+/// write deleted both, and every file in them, silently.
+#[test]
+fn run_refuses_tables_folders_it_did_not_write_and_keeps_their_files() {
+    let dir = TempDir::new().unwrap();
+    let file = write_experiment(&dir, TINY);
+    let out = dir.path().join("out");
+    for folder in ["q", "policy"] {
+        fs::create_dir_all(out.join(folder)).unwrap();
+        fs::write(out.join(folder).join("mine.txt"), "the user's").unwrap();
+    }
+    rec_lambda()
+        .args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("was not written by rec-lambda"))
+        .stderr(predicate::str::contains("move"))
+        .stderr(predicate::str::contains("another --out"));
+    for folder in ["q", "policy"] {
+        assert_eq!(read(&out.join(folder).join("mine.txt")), "the user's");
+    }
+}

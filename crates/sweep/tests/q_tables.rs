@@ -285,3 +285,49 @@ fn a_merge_refuses_shards_of_which_only_some_saved_tables() {
     assert!(!driver::merge(&[a, b], &plain).unwrap().tables_merged);
     assert!(!plain.join("q").exists());
 }
+
+/// `q/` and `policy/` folders rec-lambda did not write, in the output
+/// directory of a run without `--save-q`, were deleted with all their files
+/// as tables "of unknown origin".
+#[test]
+fn tables_directories_rec_lambda_did_not_write_are_refused_not_deleted() {
+    let experiment = experiment(CAR);
+    for save_q in [false, true] {
+        let out = TempDir::new().unwrap();
+        for dir in ["q", "policy"] {
+            fs::create_dir(out.path().join(dir)).unwrap();
+            fs::write(out.path().join(dir).join("mine.txt"), "the user's").unwrap();
+        }
+        let options = RunOptions::new(out.path()).threads(2).save_q(save_q);
+        let error = driver::run(&experiment, &options, &NoProgress).unwrap_err();
+        assert!(matches!(error, DriverError::Tables(TablesError::NotWritten(_))), "{error:?}");
+        let message = error.to_string();
+        for needle in ["was not written by rec-lambda", "has no config.json", "move", "another --out"] {
+            assert!(message.contains(needle), "{needle:?} in {message}");
+        }
+        for dir in ["q", "policy"] {
+            assert_eq!(fs::read_to_string(out.path().join(dir).join("mine.txt")).unwrap(), "the user's");
+        }
+    }
+
+    // rec-lambda's own tables of another configuration, with a user's file
+    // among them: nothing of it is deleted, the file is named.
+    let out = TempDir::new().unwrap();
+    run(&experiment, out.path(), true, None);
+    fs::write(out.path().join("q").join("notes.txt"), "mine").unwrap();
+    let other =
+        Experiment::from_toml(CAR, &[rec_lambda_sweep::config::Override::parse("run.seed=9").unwrap()]).unwrap();
+    let options = RunOptions::new(out.path()).threads(2).force(true);
+    let error = driver::run(&other, &options, &NoProgress).unwrap_err();
+    assert!(error.to_string().contains("it holds notes.txt"), "{error}");
+    assert!(out.path().join("q").join("notes.txt").exists() && cell_file(out.path(), "q", 0).exists());
+
+    // A damaged config.json is not taken as rec-lambda's either.
+    let out = TempDir::new().unwrap();
+    fs::create_dir(out.path().join("q")).unwrap();
+    fs::write(out.path().join("q").join("config.json"), "{}").unwrap();
+    let error = driver::run(&experiment, &RunOptions::new(out.path()).threads(2), &NoProgress).unwrap_err();
+    assert!(matches!(error, DriverError::Tables(TablesError::Damaged { .. })), "{error:?}");
+    assert!(error.to_string().contains("does not delete its directory"), "{error}");
+    assert!(out.path().join("q").join("config.json").exists());
+}

@@ -5,6 +5,7 @@
 //! name and renamed into place, so a reader never sees half a file.
 
 mod atomic;
+pub mod owned;
 pub mod parts;
 pub mod q_tables;
 

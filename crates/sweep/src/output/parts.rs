@@ -15,6 +15,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::atomic::{OutputError, write_atomically};
+use super::owned::{NotWritten, RemoveError, remove_written};
 use crate::config::Experiment;
 use rec_lambda::experiment::{CHUNK_RUNS, CellStats};
 
@@ -216,6 +217,18 @@ pub enum PartsError {
         /// The part's file.
         path: PathBuf,
     },
+    /// `--force` would delete files in `parts/` that rec-lambda did not write.
+    #[error(transparent)]
+    NotWritten(#[from] NotWritten),
+}
+
+impl From<RemoveError> for PartsError {
+    fn from(e: RemoveError) -> Self {
+        match e {
+            RemoveError::NotWritten(e) => Self::NotWritten(e),
+            RemoveError::Io(e) => Self::Write { path: e.path, source: e.source },
+        }
+    }
 }
 
 fn read_error(path: &Path) -> impl FnOnce(std::io::Error) -> PartsError + '_ {
@@ -312,7 +325,7 @@ impl PartStore {
             };
             match conflict {
                 Some(conflict) if !force => return Err(conflict),
-                Some(_) => fs::remove_dir_all(&dir).map_err(write_error(&dir))?,
+                Some(_) => remove_written(&dir, "json")?,
                 None => {}
             }
         }

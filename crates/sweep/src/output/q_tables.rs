@@ -15,7 +15,8 @@
 //! before the cell's part, so a part saved with `--save-q` always has its
 //! tables. `q/config.json` and `policy/config.json` ([`TablesConfig`]) name
 //! the configuration the files belong to; a run that finds another
-//! configuration's there (after `--force`) deletes them.
+//! configuration's there (after `--force`) deletes them, but only those: a
+//! directory rec-lambda cannot show it wrote is refused, never deleted.
 //!
 //! A shard whose experiment has fewer cells than shards computes blocks of
 //! a cell's runs: it writes `cell-NNNNN-chunk-CCCCCC.csv` (the block's rows,
@@ -30,6 +31,7 @@ use std::sync::Mutex;
 use serde::{Deserialize, Serialize};
 
 use super::atomic::{OutputError, write_atomically};
+use super::owned::{NotWritten, RemoveError, remove_written};
 use super::parts::{CRATE_VERSION, WorkItem, chunk_count, plan};
 use crate::config::Experiment;
 use rec_lambda::agent::QLambda;
@@ -112,7 +114,10 @@ pub enum TablesError {
         source: std::io::Error,
     },
     /// A `config.json` that is not what rec-lambda writes there.
-    #[error("{path} is damaged or was not written by rec-lambda; delete its directory (run again with --save-q)")]
+    #[error(
+        "{path} is damaged or was not written by rec-lambda, so rec-lambda does not delete its directory: move \
+         the directory away (then run again, with --save-q for tables), or choose another --out"
+    )]
     Damaged {
         /// The file.
         path: PathBuf,
@@ -149,6 +154,19 @@ pub enum TablesError {
         /// The cell.
         cell: usize,
     },
+    /// A `q/` or `policy/` directory to be replaced holds what rec-lambda did
+    /// not write there: it is left alone.
+    #[error(transparent)]
+    NotWritten(#[from] NotWritten),
+}
+
+impl From<RemoveError> for TablesError {
+    fn from(e: RemoveError) -> Self {
+        match e {
+            RemoveError::NotWritten(e) => Self::NotWritten(e),
+            RemoveError::Io(e) => e.into(),
+        }
+    }
 }
 
 impl From<OutputError> for TablesError {
@@ -304,27 +322,42 @@ impl TableStore {
 }
 
 /// Deletes `out/q` and `out/policy` if they hold files of another
-/// configuration, sharding or version than `config` (or of unknown origin):
-/// what is left there then always belongs to the parts beside it.
+/// configuration, sharding or version than `config`: what is left there
+/// then always belongs to the parts beside it. Only what rec-lambda wrote
+/// is deleted ([`remove_own_tables`]); an empty directory is removed.
 ///
 /// # Errors
-/// A directory cannot be read or removed.
+/// A directory cannot be read or removed, or is not (only) rec-lambda's.
 pub fn clear_stale(out: &Path, config: &TablesConfig) -> Result<(), TablesError> {
     for dir in [Q_DIR, POLICY_DIR] {
         let dir = out.join(dir);
-        if !dir.exists() {
-            continue;
-        }
-        let stale = match TablesConfig::read(&dir) {
-            Ok(found) => found.as_ref() != Some(config),
-            Err(TablesError::Damaged { .. }) => true,
-            Err(e) => return Err(e),
-        };
-        if stale {
-            fs::remove_dir_all(&dir).map_err(|source| TablesError::Write { path: dir.clone(), source })?;
+        if dir.exists() && TablesConfig::read(&dir).ok().flatten().as_ref() != Some(config) {
+            remove_own_tables(&dir)?;
         }
     }
     Ok(())
+}
+
+/// Removes a `q/` or `policy/` directory if rec-lambda can show it wrote it:
+/// its [`TABLES_CONFIG`] is a [`TablesConfig`] and every other entry is a
+/// table file ([`is_written_name`](super::owned::is_written_name)). An empty directory goes too (a run
+/// killed before writing its config leaves one); anything else is refused
+/// and left as it is.
+///
+/// # Errors
+/// [`TablesError::NotWritten`] (no config beside other files, or files
+/// rec-lambda does not write), [`TablesError::Damaged`], or the directory
+/// cannot be read or removed.
+pub fn remove_own_tables(dir: &Path) -> Result<(), TablesError> {
+    if TablesConfig::read(dir)?.is_none() {
+        let empty =
+            fs::read_dir(dir).map_err(|source| TablesError::Read { path: dir.into(), source })?.next().is_none();
+        if !empty {
+            let why = format!("it has no {TABLES_CONFIG}");
+            return Err(NotWritten { dir: dir.into(), why }.into());
+        }
+    }
+    Ok(remove_written(dir, "csv")?)
 }
 
 /// One shard's output directory and the work items its parts hold.
@@ -417,7 +450,7 @@ impl Gathered {
         for dir in [Q_DIR, POLICY_DIR] {
             let (target, staging) = (out.join(dir), out.join(format!("{dir}.merging")));
             if staging.exists() {
-                fs::remove_dir_all(&staging).map_err(write_error(&staging))?;
+                remove_written(&staging, "csv")?;
             }
             fs::create_dir_all(&staging).map_err(write_error(&staging))?;
             for cell in 0..self.cells {
@@ -430,7 +463,7 @@ impl Gathered {
             }
             write_atomically(&staging.join(TABLES_CONFIG), &self.single.bytes())?;
             if target.exists() {
-                fs::remove_dir_all(&target).map_err(write_error(&target))?;
+                remove_own_tables(&target)?;
             }
             fs::rename(&staging, &target).map_err(write_error(&target))?;
         }

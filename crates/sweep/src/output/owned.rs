@@ -1,0 +1,90 @@
+//! Deleting only what rec-lambda wrote: the directories it replaces
+//! (`parts/`, `q/`, `policy/`) are emptied file by file, and only when every
+//! entry is a name it writes there; anything else is refused, never deleted.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use super::atomic::OutputError;
+
+/// A directory rec-lambda would replace but did not (only) write: it is left
+/// as it is.
+#[derive(Debug, thiserror::Error)]
+#[error(
+    "{dir} was not written by rec-lambda ({why}); rec-lambda deletes only files it wrote: move {dir} away, or \
+     choose another --out"
+)]
+pub struct NotWritten {
+    /// The directory.
+    pub dir: PathBuf,
+    /// What is there that rec-lambda does not write.
+    pub why: String,
+}
+
+/// Why a directory was not removed.
+#[derive(Debug, thiserror::Error)]
+pub enum RemoveError {
+    /// It holds something rec-lambda does not write.
+    #[error(transparent)]
+    NotWritten(#[from] NotWritten),
+    /// It could not be read or removed.
+    #[error(transparent)]
+    Io(#[from] OutputError),
+}
+
+/// Whether `name` is one rec-lambda writes in a directory of per-cell files
+/// with extension `ext`: `config.json`, `cell-N.EXT` or
+/// `cell-N-chunk-C.EXT`, or one of their temporary files (`….tmp`, left by
+/// a killed write).
+///
+/// ```
+/// use rec_lambda_sweep::output::owned::is_written_name;
+/// assert!(is_written_name("cell-00003-chunk-000001.json", "json"));
+/// assert!(is_written_name("cell-00003.csv.tmp", "csv"));
+/// assert!(!is_written_name("notes.txt", "csv"));
+/// ```
+pub fn is_written_name(name: &str, ext: &str) -> bool {
+    let name = name.strip_suffix(".tmp").unwrap_or(name);
+    if name == "config.json" {
+        return true;
+    }
+    let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+    let Some(stem) = name.strip_prefix("cell-").and_then(|s| s.strip_suffix(ext)?.strip_suffix('.')) else {
+        return false;
+    };
+    match stem.split_once("-chunk-") {
+        Some((cell, chunk)) => digits(cell) && digits(chunk),
+        None => digits(stem),
+    }
+}
+
+/// Removes `dir` and the files in it, which must all be regular files named
+/// as [`is_written_name`] says for `ext`; otherwise nothing is removed and
+/// the error lists (the first few of) the other entries.
+///
+/// # Errors
+/// [`RemoveError::NotWritten`], or the directory cannot be read or removed.
+pub fn remove_written(dir: &Path, ext: &str) -> Result<(), RemoveError> {
+    let io = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| OutputError { path, source }
+    };
+    let mut ours = Vec::new();
+    let mut others = Vec::new();
+    for entry in fs::read_dir(dir).map_err(io(dir))? {
+        let entry = entry.map_err(io(dir))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let is_file = entry.file_type().map_err(io(&entry.path()))?.is_file();
+        if is_file && is_written_name(&name, ext) { ours.push(entry.path()) } else { others.push(name) }
+    }
+    if !others.is_empty() {
+        others.sort();
+        let shown = others.iter().take(5).cloned().collect::<Vec<_>>().join(", ");
+        let more = if others.len() > 5 { format!(" and {} more", others.len() - 5) } else { String::new() };
+        return Err(NotWritten { dir: dir.into(), why: format!("it holds {shown}{more}") }.into());
+    }
+    for path in &ours {
+        fs::remove_file(path).map_err(io(path))?;
+    }
+    Ok(fs::remove_dir(dir).map_err(io(dir))?)
+}
