@@ -637,3 +637,40 @@ fn run_refuses_tables_folders_it_did_not_write_and_keeps_their_files() {
         assert_eq!(read(&out.join(folder).join("mine.txt")), "the user's");
     }
 }
+
+/// `--out /` was accepted and wrote results and `parts/` into the root; the
+/// home directory (here a temporary `HOME`) the same.
+#[test]
+fn the_root_and_home_directories_are_refused_as_outputs() {
+    let dir = TempDir::new().unwrap();
+    let file = write_experiment(&dir, TINY);
+    let home = dir.path().join("home");
+    fs::create_dir(&home).unwrap();
+    let home_via_dot_dot = home.join("sub/..");
+    let cases: [(&str, &str, &str); 4] = [
+        ("run", "/", "the root directory"),
+        ("run", home.to_str().unwrap(), "the home directory"),
+        ("run", home_via_dot_dot.to_str().unwrap(), "the home directory"),
+        ("reproduce", home.to_str().unwrap(), "the home directory"),
+    ];
+    for (command, out, what) in cases {
+        let args: Vec<&str> = if command == "run" {
+            vec!["run", file.to_str().unwrap(), "--out", out]
+        } else {
+            vec!["reproduce", "fig2", "--quick", "--out", out]
+        };
+        rec_lambda()
+            .env("HOME", &home)
+            .args(&args)
+            .assert()
+            .failure()
+            .stderr(predicate::str::contains(format!("--out {out} is {what}")));
+    }
+    rec_lambda()
+        .env("HOME", &home)
+        .args(["merge", dir.path().join("none").to_str().unwrap(), "--out", "/tmp/.."])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("is the root directory"));
+    assert!(fs::read_dir(&home).unwrap().next().is_none(), "nothing written in HOME");
+}

@@ -124,7 +124,7 @@ pub fn runtime_error(e: &rec_lambda_sweep::driver::DriverError) -> PyErr {
     use rec_lambda_sweep::driver::DriverError;
     match e {
         DriverError::Read { .. } | DriverError::Write { .. } | DriverError::Lock { .. } => PyOSError::new_err(chain(e)),
-        DriverError::NoThreads => PyValueError::new_err(chain(e)),
+        DriverError::NoThreads | DriverError::ProtectedOut { .. } => PyValueError::new_err(chain(e)),
         _ => PyRuntimeError::new_err(chain(e)),
     }
 }

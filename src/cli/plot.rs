@@ -35,6 +35,8 @@ pub struct PlotArgs {
 
 /// Redraws figures (and the report) from a results directory.
 pub fn plot(args: &PlotArgs) -> Result<()> {
+    // The figures are written into the directory.
+    rec_lambda_sweep::driver::check_out(&args.dir)?;
     let setup_file = args.dir.join("setup.json");
     if setup_file.exists() {
         let text = std::fs::read_to_string(&setup_file)?;

@@ -331,3 +331,30 @@ fn tables_directories_rec_lambda_did_not_write_are_refused_not_deleted() {
     assert!(error.to_string().contains("does not delete its directory"), "{error}");
     assert!(out.path().join("q").join("config.json").exists());
 }
+
+/// `--out /` was accepted, and results and `parts/` written into the root.
+#[test]
+fn the_root_and_a_project_root_are_refused_as_output_directories() {
+    let experiment = experiment(CAR);
+    let project = TempDir::new().unwrap();
+    fs::write(project.path().join("Cargo.toml"), "[workspace]\n").unwrap();
+    fs::create_dir(project.path().join("experiments")).unwrap();
+    let tmp = fs::canonicalize(std::env::temp_dir()).unwrap();
+    let cases = [
+        (PathBuf::from("/"), "the root directory"),
+        (tmp.join(".."), "the root directory"),
+        (project.path().to_path_buf(), "the root of the rec-lambda project"),
+        (project.path().join("experiments/.."), "the root of the rec-lambda project"),
+    ];
+    for (out, what) in &cases {
+        let error = driver::run(&experiment, &RunOptions::new(out).threads(2), &NoProgress).unwrap_err();
+        assert!(matches!(&error, DriverError::ProtectedOut { .. }), "{out:?}: {error:?}");
+        assert!(error.to_string().contains(what), "{error}");
+        let error = driver::merge(&[project.path().join("none")], out).unwrap_err();
+        assert!(matches!(&error, DriverError::ProtectedOut { .. }), "{out:?}: {error:?}");
+    }
+    let mut left: Vec<_> = fs::read_dir(project.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    left.sort();
+    assert_eq!(left, ["Cargo.toml", "experiments"], "nothing written");
+    assert!(!Path::new("/parts").exists() && !Path::new("/rec-lambda.lock").exists());
+}

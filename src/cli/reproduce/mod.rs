@@ -54,6 +54,9 @@ pub struct ReproduceArgs {
 /// Runs the chosen reproduction's experiments, then draws and reports.
 pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     let threads = thread_count(args.threads)?;
+    // Each figure's own run refuses its subdirectory; the base is refused
+    // here, where the figures and the report go.
+    rec_lambda_sweep::driver::check_out(&args.out)?;
     let (out, quick, seed) = (&args.out, args.quick, args.seed);
     match args.which {
         Which::Fig2 => paper::reproduce(&[Paper::Figure2], out, quick, seed, threads),

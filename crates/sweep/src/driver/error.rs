@@ -49,6 +49,19 @@ pub enum DriverError {
         #[source]
         source: std::io::Error,
     },
+    /// The output directory is one rec-lambda never writes into.
+    #[error(
+        "--out {out} is {what} ({resolved}): rec-lambda does not write its results and parts/ there; choose a \
+         directory of their own for --out, e.g. a new one inside it"
+    )]
+    ProtectedOut {
+        /// The directory as given.
+        out: PathBuf,
+        /// It resolved.
+        resolved: PathBuf,
+        /// What it is: the root, home or project directory.
+        what: &'static str,
+    },
     /// `threads` was 0.
     #[error("threads = 0: use at least 1 worker thread (or none given, for one per core)")]
     NoThreads,

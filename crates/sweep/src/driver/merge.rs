@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use super::error::DriverError;
 use super::lock::DirLock;
+use super::out_dir::check_out;
 use super::run::write_result_files;
 use super::timing::Timing;
 use crate::config::Experiment;
@@ -31,10 +32,12 @@ pub struct MergeReport {
 ///
 /// Refuses, naming the directory, shards of different experiments or of
 /// another version of rec-lambda, a shard still being written by a run, a
-/// directory given twice and an `out` that is one of the inputs; refuses,
+/// directory given twice, an `out` that is one of the inputs or that
+/// [`check_out`] refuses; refuses,
 /// naming the shard, a missing shard. `out` is only created (and
 /// locked) once the shards are known to be complete.
 pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, DriverError> {
+    check_out(out)?;
     check_merge_dirs(inputs, out)?;
     let mut first: Option<(&PathBuf, PartsConfig)> = None;
     let mut all = Vec::new();

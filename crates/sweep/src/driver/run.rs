@@ -9,6 +9,7 @@ use rayon::prelude::*;
 use super::error::DriverError;
 use super::lock::DirLock;
 use super::options::RunOptions;
+use super::out_dir::check_out;
 use super::progress::Progress;
 use super::timing::Timing;
 use crate::config::Experiment;
@@ -37,7 +38,8 @@ pub struct RunReport {
 
 /// Runs `experiment` as `options` say, reporting to `progress`.
 ///
-/// Takes the lock on `options.out` for the whole call (failing at once with
+/// Refuses an `options.out` that [`check_out`] refuses, then takes the lock
+/// on it for the whole call (failing at once with
 /// [`DriverError::Busy`] if another process holds it), opens its `parts/`
 /// (refusing parts of another configuration, sharding or version unless
 /// `options.force`), computes every work item of the shard (all of them
@@ -53,6 +55,7 @@ pub fn run(experiment: &Experiment, options: &RunOptions, progress: &dyn Progres
         None => std::thread::available_parallelism().map_or(1, usize::from),
     };
     let out = options.out.as_path();
+    check_out(out)?;
     let _lock = DirLock::exclusive(out)?;
     let shards = options.shard.map_or(1, |s| s.count());
     let store = PartStore::open_shard(out, experiment, shards, options.shard.map(|s| s.index()), options.force)?;
