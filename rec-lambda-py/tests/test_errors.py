@@ -203,3 +203,25 @@ def test_more_shards_than_the_most(tmp_path, shard):
     # --shard 1/18446744073709551615 spun for ever planning the work.
     with pytest.raises(ValueError, match="1 ≤ I ≤ N ≤ 10000"):
         run_experiment(TINY_EXPERIMENT, shard=shard, out=tmp_path / "out", progress=False)
+
+
+@pytest.mark.parametrize("where", ["root", "home", "home via .."])
+def test_an_output_directory_of_its_own(tmp_path, monkeypatch, where):
+    # out="/" wrote results and parts/ into the root directory.
+    monkeypatch.setenv("HOME", str(tmp_path))
+    out = {"root": "/", "home": tmp_path, "home via ..": tmp_path / "sub" / ".."}[where]
+    what = "the root directory" if where == "root" else "the home directory"
+    with pytest.raises(ValueError, match=what):
+        run_experiment(TINY_EXPERIMENT, out=out, progress=False)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_tables_folders_it_did_not_write_are_kept(tmp_path):
+    # q/ and policy/ folders rec-lambda had not written were deleted.
+    for folder in ["q", "policy"]:
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / "mine.txt").write_text("the user's")
+    with pytest.raises(RuntimeError, match="was not written by rec-lambda"):
+        run_experiment(TINY_EXPERIMENT, out=tmp_path, progress=False)
+    for folder in ["q", "policy"]:
+        assert (tmp_path / folder / "mine.txt").read_text() == "the user's"
