@@ -151,8 +151,9 @@ fn assert_rejected(text: &str, extra: &[&str], needle: &str) {
     assert_rejected_naming(text, extra, &[needle]);
 }
 
-/// Runs with a broken setting: exit code ≠ 0, a message containing every
-/// one of `needles`, no output.
+/// Runs with a broken setting: exit code ≠ 0 within 10 seconds (a run
+/// killed by the timeout, or aborted, has no message), a message containing
+/// every one of `needles`, no output.
 fn assert_rejected_naming(text: &str, extra: &[&str], needles: &[&str]) {
     let dir = TempDir::new().unwrap();
     let file = write_experiment(&dir, text);
@@ -160,6 +161,7 @@ fn assert_rejected_naming(text: &str, extra: &[&str], needles: &[&str]) {
     let mut assert = rec_lambda()
         .args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()])
         .args(extra)
+        .timeout(std::time::Duration::from_secs(10))
         .assert()
         .failure();
     for needle in needles {
@@ -561,43 +563,24 @@ fn plot_refuses_an_empty_summary() {
     assert!(!out.join("figures").exists());
 }
 
-/// Runs `text` with `extra` arguments, which must be refused within 10
-/// seconds (a run killed by the timeout, or aborted, has no message), with
-/// a message containing every one of `needles`, and nothing written.
-fn assert_refused_at_once(text: &str, extra: &[&str], needles: &[&str]) {
-    let dir = TempDir::new().unwrap();
-    let file = write_experiment(&dir, text);
-    let out = dir.path().join("out");
-    let mut assert = rec_lambda()
-        .args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()])
-        .args(extra)
-        .timeout(std::time::Duration::from_secs(10))
-        .assert()
-        .failure();
-    for needle in needles {
-        assert = assert.stderr(predicate::str::contains(*needle));
-    }
-    assert!(!out.exists(), "{extra:?}: nothing may be written for a refused experiment");
-}
-
 /// `run.runs = 10^12` aborted (2 TB allocated before the first run) and
 /// `2^63 - 1` panicked (capacity overflow).
 #[test]
 fn more_runs_than_a_cell_can_hold_are_refused() {
     for runs in ["1000000000000", "9223372036854775807"] {
-        assert_refused_at_once(
+        assert_rejected_naming(
             TINY,
             &["--set", &format!("run.runs={runs}")],
             &[&format!("`run.runs` = {runs} is not allowed"), "at most 1000000 runs per cell"],
         );
     }
-    assert_refused_at_once(TINY, &["--runs", "1000001"], &["`run.runs` = 1000001 is not allowed"]);
+    assert_rejected_naming(TINY, &["--runs", "1000001"], &["`run.runs` = 1000001 is not allowed"]);
 }
 
 /// `--shard 1/18446744073709551615` spun for ever planning the work.
 #[test]
 fn more_shards_than_the_most_are_refused() {
-    assert_refused_at_once(
+    assert_rejected_naming(
         TINY,
         &["--shard", "1/18446744073709551615"],
         &["--shard", "`1/18446744073709551615`", "1 ≤ I ≤ N ≤ 10000"],
@@ -608,7 +591,7 @@ fn more_shards_than_the_most_are_refused() {
 /// for ever, silently outside a terminal.
 #[test]
 fn runs_longer_than_can_be_finished_are_refused() {
-    assert_refused_at_once(
+    assert_rejected_naming(
         TWO_GOALS,
         &["--runs", "1", "--set", "run.episodes=1", "--set", "run.max_episode_steps=1000000000000000000"],
         &["`run.max_episode_steps` = 1000000000000000000 is not allowed", "max_episode_steps ≤ 1000000000000"],
