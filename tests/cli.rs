@@ -613,12 +613,17 @@ fn run_refuses_tables_folders_it_did_not_write_and_keeps_their_files() {
         .args(["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()])
         .assert()
         .failure()
-        .stderr(predicate::str::contains("was not written by rec-lambda"))
-        .stderr(predicate::str::contains("move"))
+        .stderr(predicate::str::contains("not marked as rec-lambda's"))
+        .stderr(predicate::str::contains("it holds policy, q"))
         .stderr(predicate::str::contains("another --out"));
     for folder in ["q", "policy"] {
         assert_eq!(read(&out.join(folder).join("mine.txt")), "the user's");
     }
+    // Refused before anything was written: no lock, no marker, no parts.
+    let mut names: Vec<String> =
+        fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    names.sort();
+    assert_eq!(names, ["policy", "q"]);
 }
 
 /// `--out /` was accepted and wrote results and `parts/` into the root; the

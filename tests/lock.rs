@@ -63,11 +63,14 @@ fn a_second_process_on_a_running_output_directory_fails_fast_and_the_first_is_un
         .arg(&small)
         .assert()
         .success();
+    // (With --force: without, the other configuration's results there
+    // are refused first.)
     rec_lambda()
         .arg("merge")
         .arg(&small)
         .arg("--out")
         .arg(&out)
+        .arg("--force")
         .assert()
         .failure()
         .stderr(predicate::str::contains("is in use by another rec-lambda process"));

@@ -266,7 +266,7 @@ fn a_changed_configuration_is_refused_unless_forced() {
         .args(["--runs", "5"])
         .assert()
         .failure()
-        .stderr(predicate::str::contains("different configuration").and(predicate::str::contains("--force")));
+        .stderr(predicate::str::contains("not this configuration").and(predicate::str::contains("--force")));
     assert_eq!(before, fs::read(out.join("summary.csv")).unwrap(), "refused: nothing changed");
     run(&file, &out, &["--runs", "5", "--force"]);
     assert!(fs::read_to_string(out.join("summary.csv")).unwrap().lines().nth(1).unwrap().contains(",5,"));

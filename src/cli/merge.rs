@@ -19,11 +19,14 @@ pub struct MergeArgs {
     /// Where to write summary.csv, curves.csv, states.csv, manifest.json and timing.json.
     #[arg(long)]
     out: PathBuf,
+    /// Replace rec-lambda's own results of another configuration in --out (files it did not write are never deleted).
+    #[arg(long)]
+    force: bool,
 }
 
 /// Combines the shards into exactly the files one machine would have written.
 pub fn merge(args: &MergeArgs) -> Result<()> {
-    let report = driver::merge(&args.dirs, &args.out)?;
+    let report = driver::merge(&args.dirs, &args.out, args.force)?;
     let experiment = &report.experiment;
     println!(
         "{}: merged {} ({} x {}) -> {}",

@@ -42,13 +42,17 @@ pub struct RunArgs {
     /// Run only shard I of N (1 ≤ I ≤ N ≤ 10000) of the work; combine the shards with `rec-lambda merge`.
     #[arg(long, value_name = "I/N")]
     shard: Option<Shard>,
-    /// Discard results of a different configuration found in the output directory.
+    /// Replace rec-lambda's own results of another configuration in --out (files it did not write are never deleted).
     #[arg(long)]
     force: bool,
     /// Also save every run's learned Q table and greedy policy: OUT/q/cell-NNNNN.csv (run,state,action,q) and
     /// OUT/policy/cell-NNNNN.csv (run,state,action), read by `rec-lambda trace --from OUT`. Changes no other file.
     #[arg(long)]
     save_q: bool,
+    /// The memory the run may use, e.g. 512M or 4G [default: what the system, its cgroup and ulimit leave].
+    /// A run predicted to need more is refused before it starts.
+    #[arg(long, value_name = "SIZE", value_parser = driver::parse_size)]
+    max_memory: Option<u64>,
 }
 
 /// How `execute` treats existing results and which work it does.
@@ -97,6 +101,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let out = args.out.clone().unwrap_or_else(|| Path::new("results").join(&experiment.name));
     let mut options = RunOptions::new(&out).threads(threads).force(args.force).save_q(args.save_q);
     options.shard = args.shard;
+    options.max_memory = args.max_memory;
     execute_options(&experiment, &options)?;
     // `run` writes tables only; say how to see them. A shard's directory
     // cannot be plotted until it is merged, and its line says so already.

@@ -16,7 +16,7 @@ use rec_lambda::experiment::{CellSpec, EnvironmentSpec, Horizon, LearnerVisitor,
 use rec_lambda::policy::Policy;
 use rec_lambda::run::{Learner, run_rng};
 use rec_lambda_sweep::config::Experiment;
-use rec_lambda_sweep::driver::{self, DriverError, NoProgress, RunOptions, Shard};
+use rec_lambda_sweep::driver::{self, DriverError, NoProgress, OwnershipError, RunOptions, Shard};
 use rec_lambda_sweep::output::q_tables::TablesError;
 
 /// A two-goal car on a 7 × 5 grid (not the default 20 × 20), with optimistic
@@ -245,7 +245,7 @@ fn shards_merged_give_the_same_tables_as_one_run() {
             run(&experiment, dir, true, Shard::new(i + 1, count));
         }
         let merged = root.path().join("merged");
-        let report = driver::merge(&dirs, &merged).unwrap();
+        let report = driver::merge(&dirs, &merged, false).unwrap();
         assert!(report.tables_merged);
         assert_same_tables(one.path(), &merged, 2);
         for name in ["summary.csv", "curves.csv", "states.csv", "manifest.json"] {
@@ -263,7 +263,7 @@ fn a_merge_refuses_shards_of_which_only_some_saved_tables() {
     run(&experiment, &dirs[0], true, Shard::new(1, 2));
     run(&experiment, &dirs[1], false, Shard::new(2, 2));
     let merged = root.path().join("merged");
-    let error = driver::merge(&dirs, &merged).unwrap_err();
+    let error = driver::merge(&dirs, &merged, false).unwrap_err();
     assert!(matches!(&error, DriverError::Tables(TablesError::NotSaved { dir }) if *dir == dirs[1]), "{error:?}");
     assert!(error.to_string().contains("without --save-q"), "{error}");
     assert!(!merged.exists(), "nothing written");
@@ -272,17 +272,17 @@ fn a_merge_refuses_shards_of_which_only_some_saved_tables() {
     let report = run(&experiment, &dirs[1], true, Shard::new(2, 2));
     assert_eq!(report.tables_recomputed, 1);
     fs::remove_file(dirs[0].join("policy").join("cell-00000.csv")).unwrap();
-    let error = driver::merge(&dirs, &merged).unwrap_err();
+    let error = driver::merge(&dirs, &merged, false).unwrap_err();
     assert!(error.to_string().contains("cell-00000.csv is missing"), "{error}");
     run(&experiment, &dirs[0], true, Shard::new(1, 2));
-    assert!(driver::merge(&dirs, &merged).unwrap().tables_merged);
+    assert!(driver::merge(&dirs, &merged, false).unwrap().tables_merged);
 
     // No shard saved tables: a merge without them, as before.
     let (a, b) = (root.path().join("a"), root.path().join("b"));
     run(&experiment, &a, false, Shard::new(1, 2));
     run(&experiment, &b, false, Shard::new(2, 2));
     let plain = root.path().join("plain");
-    assert!(!driver::merge(&[a, b], &plain).unwrap().tables_merged);
+    assert!(!driver::merge(&[a, b], &plain, false).unwrap().tables_merged);
     assert!(!plain.join("q").exists());
 }
 
@@ -292,8 +292,17 @@ fn a_merge_refuses_shards_of_which_only_some_saved_tables() {
 #[test]
 fn tables_directories_rec_lambda_did_not_write_are_refused_not_deleted() {
     let experiment = experiment(CAR);
+    // In a directory rec-lambda did not mark, nothing is even looked at.
+    let out = TempDir::new().unwrap();
+    fs::create_dir(out.path().join("q")).unwrap();
+    fs::write(out.path().join("q").join("mine.txt"), "the user's").unwrap();
+    let error = driver::run(&experiment, &RunOptions::new(out.path()).force(true), &NoProgress).unwrap_err();
+    assert!(matches!(error, DriverError::Ownership(OwnershipError::NotOurs { .. })), "{error:?}");
+    assert_eq!(fs::read_dir(out.path()).unwrap().count(), 1, "not even a lock file is written");
+    // In rec-lambda's own directory, its tables directories are checked.
     for save_q in [false, true] {
         let out = TempDir::new().unwrap();
+        run(&experiment, out.path(), false, None);
         for dir in ["q", "policy"] {
             fs::create_dir(out.path().join(dir)).unwrap();
             fs::write(out.path().join(dir).join("mine.txt"), "the user's").unwrap();
@@ -324,6 +333,7 @@ fn tables_directories_rec_lambda_did_not_write_are_refused_not_deleted() {
 
     // A damaged config.json is not taken as rec-lambda's either.
     let out = TempDir::new().unwrap();
+    run(&experiment, out.path(), false, None);
     fs::create_dir(out.path().join("q")).unwrap();
     fs::write(out.path().join("q").join("config.json"), "{}").unwrap();
     let error = driver::run(&experiment, &RunOptions::new(out.path()).threads(2), &NoProgress).unwrap_err();
@@ -350,7 +360,7 @@ fn the_root_and_a_project_root_are_refused_as_output_directories() {
         let error = driver::run(&experiment, &RunOptions::new(out).threads(2), &NoProgress).unwrap_err();
         assert!(matches!(&error, DriverError::ProtectedOut { .. }), "{out:?}: {error:?}");
         assert!(error.to_string().contains(what), "{error}");
-        let error = driver::merge(&[project.path().join("none")], out).unwrap_err();
+        let error = driver::merge(&[project.path().join("none")], out, false).unwrap_err();
         assert!(matches!(&error, DriverError::ProtectedOut { .. }), "{out:?}: {error:?}");
     }
     let mut left: Vec<_> = fs::read_dir(project.path()).unwrap().map(|e| e.unwrap().file_name()).collect();

@@ -15,6 +15,7 @@ use anyhow::Result;
 use clap::{Args, ValueEnum};
 
 use rec_lambda_report::paper::Paper;
+use rec_lambda_sweep::driver;
 
 use crate::cli::run::{MAX_INTEGER, thread_count};
 
@@ -56,7 +57,9 @@ pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     let threads = thread_count(args.threads)?;
     // Each figure's own run refuses its subdirectory; the base is refused
     // here, where the figures and the report go.
-    rec_lambda_sweep::driver::check_out(&args.out)?;
+    // A reproduction's directory is marked as one; its experiments' own
+    // directories inside it are marked by the runs.
+    driver::Claim::check(&args.out, driver::OutputMarker::reproduce(), false)?.take()?;
     let (out, quick, seed) = (&args.out, args.quick, args.seed);
     match args.which {
         Which::Fig2 => paper::reproduce(&[Paper::Figure2], out, quick, seed, threads),

@@ -55,32 +55,21 @@ pub fn run_cell(
 ) -> Result<CellStats, NumericalError> {
     let chunks: Vec<Range<u64>> =
         runs.clone().step_by(CHUNK_RUNS as usize).map(|start| start..(start + CHUNK_RUNS).min(runs.end)).collect();
-    fold(run_ranges(cell, seed, &chunks, on_run_done, None)?, runs)
+    fold(run_ranges(cell, seed, &chunks, on_run_done)?, runs)
         .map(|total| total.unwrap_or_else(|| CellStats::new(&metric_names(cell), cell.horizon.bins(cell.curve_bin), 0)))
 }
 
-/// The statistics of chunks `chunks` of a cell with `runs` runs, one
-/// [`CellStats`] per chunk (chunk `k` is runs `k·CHUNK_RUNS ..`), unmerged:
-/// the unit that shards and resumed sweeps store. [`fold`] merges them.
-pub fn run_chunks(
-    cell: &CellSpec,
-    seed: u64,
-    runs: u64,
-    chunks: Range<usize>,
-    on_run_done: &(dyn Fn(u64) + Sync),
-) -> Result<Vec<CellStats>, NumericalError> {
-    let ranges: Vec<Range<u64>> =
-        chunks.map(|k| (k as u64 * CHUNK_RUNS)..((k as u64 + 1) * CHUNK_RUNS).min(runs)).collect();
-    run_ranges(cell, seed, &ranges, on_run_done, None)
-}
-
-/// [`run_chunks`], also calling `on_agent(run, agent)` once at the end of
-/// every run that finished with finite numbers, before `on_run_done(run)`,
-/// from the thread that ran it (so in no particular order across chunks).
+/// The statistics of chunk `chunk` of a cell with `runs` runs (runs
+/// `chunk·CHUNK_RUNS ..`), computed on the calling thread: the unit that
+/// shards and resumed sweeps store, and the unit of work of a scheduler of
+/// its own (the sweep driver's). [`fold`] (or [`StatsFold`]) merges chunks
+/// in chunk order into the bits of [`run_cell`].
 ///
-/// The observer is called once per run, never inside the step loop, which
-/// stays monomorphised; the statistics, and every random draw, are those of
-/// [`run_chunks`] bit for bit.
+/// `on_agent`, if given, is called as `on_agent(run, agent)` once at the
+/// end of every run that finished with finite numbers, before
+/// `on_run_done(run)`: once per run, never inside the step loop, which
+/// stays monomorphised; the statistics, and every random draw, are the same
+/// with it or without.
 ///
 /// ```
 /// use std::sync::Mutex;
@@ -99,24 +88,25 @@ pub fn run_chunks(
 ///     meta: MetaSpec::default(),
 /// };
 /// let tables = Mutex::new(Vec::new());
-/// let observed = run_chunks_observed(&cell, 1, 10, 0..2, &|_| {}, &|run, agent| {
-///     tables.lock().unwrap().push((run, agent.table().to_vec()));
-/// })?;
-/// assert_eq!(observed, run_chunks(&cell, 1, 10, 0..2, &|_| {})?);
-/// assert_eq!(tables.into_inner().unwrap().len(), 10); // chunks 0 and 1: runs 0..8 and 8..10
+/// let observe = |run, agent: &rec_lambda::agent::QLambda| tables.lock().unwrap().push((run, agent.table().to_vec()));
+/// // 10 runs: chunk 0 is runs 0..8, chunk 1 runs 8..10.
+/// let observed = run_chunk(&cell, 1, 10, 1, &|_| {}, Some(&observe))?;
+/// assert_eq!(observed, run_chunk(&cell, 1, 10, 1, &|_| {}, None)?);
+/// assert_eq!(tables.into_inner().unwrap().len(), 2);
+/// let chunks = [run_chunk(&cell, 1, 10, 0, &|_| {}, None)?, observed];
+/// assert_eq!(fold(chunks, 0..10)?, Some(run_cell(&cell, 1, 0..10, &|_| {})?));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn run_chunks_observed(
+pub fn run_chunk(
     cell: &CellSpec,
     seed: u64,
     runs: u64,
-    chunks: Range<usize>,
+    chunk: usize,
     on_run_done: &(dyn Fn(u64) + Sync),
-    on_agent: RunObserver<'_>,
-) -> Result<Vec<CellStats>, NumericalError> {
-    let ranges: Vec<Range<u64>> =
-        chunks.map(|k| (k as u64 * CHUNK_RUNS)..((k as u64 + 1) * CHUNK_RUNS).min(runs)).collect();
-    run_ranges(cell, seed, &ranges, on_run_done, Some(on_agent))
+    on_agent: Option<RunObserver<'_>>,
+) -> Result<CellStats, NumericalError> {
+    let range = (chunk as u64 * CHUNK_RUNS)..((chunk as u64 + 1) * CHUNK_RUNS).min(runs);
+    run_range(cell, seed, range, &metric_names(cell), on_run_done, on_agent)
 }
 
 /// Runs each range of runs as one chunk, in parallel; results in range order.
@@ -125,32 +115,36 @@ fn run_ranges(
     seed: u64,
     ranges: &[Range<u64>],
     on_run_done: &(dyn Fn(u64) + Sync),
-    on_agent: Option<RunObserver<'_>>,
 ) -> Result<Vec<CellStats>, NumericalError> {
-    let key = cell.key();
     let names = &metric_names(cell);
-    let goals = cell.environment.decl().goal_names.len();
-    ranges
-        .par_iter()
-        .map(|runs| {
-            let job = Job {
-                learner: cell.learner(),
-                horizon: cell.horizon,
-                curve_bin: cell.curve_bin,
-                seed,
-                key,
-                runs: runs.clone(),
-                names,
-                goals,
-                on_run_done,
-                on_agent,
-            };
-            match &cell.environment {
-                EnvironmentSpec::Custom(custom) => (custom.entry.run)(&job, &custom.values),
-                builtin => builtin.with_env(OnEnvironment(&job)),
-            }
-        })
-        .collect()
+    ranges.par_iter().map(|runs| run_range(cell, seed, runs.clone(), names, on_run_done, None)).collect()
+}
+
+/// Runs `runs` of `cell` as one chunk, on the calling thread.
+fn run_range(
+    cell: &CellSpec,
+    seed: u64,
+    runs: Range<u64>,
+    names: &super::record::MetricNames,
+    on_run_done: &(dyn Fn(u64) + Sync),
+    on_agent: Option<RunObserver<'_>>,
+) -> Result<CellStats, NumericalError> {
+    let job = Job {
+        learner: cell.learner(),
+        horizon: cell.horizon,
+        curve_bin: cell.curve_bin,
+        seed,
+        key: cell.key(),
+        runs,
+        names,
+        goals: cell.environment.decl().goal_names.len(),
+        on_run_done,
+        on_agent,
+    };
+    match &cell.environment {
+        EnvironmentSpec::Custom(custom) => (custom.entry.run)(&job, &custom.values),
+        builtin => builtin.with_env(OnEnvironment(&job)),
+    }
 }
 
 /// Runs a job on the built-in task [`EnvironmentSpec::with_env`] builds.
@@ -166,24 +160,55 @@ impl EnvironmentVisitor for OnEnvironment<'_> {
 /// Merges chunk statistics in the order given (always the chunk order, so
 /// the sums are the same whichever thread or machine computed a chunk), and
 /// checks that the totals over `runs` are finite. `None` for no chunks.
+/// [`StatsFold`] does the same one chunk at a time.
 pub fn fold(
     chunks: impl IntoIterator<Item = CellStats>,
     runs: Range<u64>,
 ) -> Result<Option<CellStats>, NumericalError> {
-    let mut chunks = chunks.into_iter();
-    let Some(mut total) = chunks.next() else { return Ok(None) };
+    let mut total = StatsFold::default();
     for chunk in chunks {
-        total.merge(&chunk);
+        total.push(chunk);
     }
-    // Merging can overflow what each chunk kept finite; the 95% interval is
-    // what the summary reports besides mean and standard error, and it lies
-    // within mean ± T_975_MAX·sem whatever the number of runs.
-    let ci_finite = |m: &RunningStats| {
-        let half = T_975_MAX * m.sem();
-        m.count() < 2 || ((m.mean() - half).is_finite() && (m.mean() + half).is_finite())
-    };
-    if !(stats_finite(&total) && total.summary.iter().all(ci_finite)) {
-        return Err(NumericalError { runs, what: "statistics over runs (a mean, variance or confidence interval)" });
+    total.finish(runs)
+}
+
+/// [`fold`], one chunk at a time: only the total and the chunk being added
+/// are in memory, and the bits are [`fold`]'s for the same chunks in the
+/// same order.
+#[derive(Debug, Clone, Default)]
+pub struct StatsFold {
+    total: Option<CellStats>,
+}
+
+impl StatsFold {
+    /// Adds the next chunk's statistics.
+    pub fn push(&mut self, chunk: CellStats) {
+        match &mut self.total {
+            None => self.total = Some(chunk),
+            Some(total) => total.merge(&chunk),
+        }
     }
-    Ok(Some(total))
+
+    /// The total over `runs` (`None` if no chunk was added), checked finite.
+    ///
+    /// # Errors
+    /// A [`NumericalError`] naming `runs` if a mean, variance or interval of
+    /// the total overflowed.
+    pub fn finish(self, runs: Range<u64>) -> Result<Option<CellStats>, NumericalError> {
+        let Some(total) = self.total else { return Ok(None) };
+        // Merging can overflow what each chunk kept finite; the 95% interval is
+        // what the summary reports besides mean and standard error, and it lies
+        // within mean ± T_975_MAX·sem whatever the number of runs.
+        let ci_finite = |m: &RunningStats| {
+            let half = T_975_MAX * m.sem();
+            m.count() < 2 || ((m.mean() - half).is_finite() && (m.mean() + half).is_finite())
+        };
+        if !(stats_finite(&total) && total.summary.iter().all(ci_finite)) {
+            return Err(NumericalError {
+                runs,
+                what: "statistics over runs (a mean, variance or confidence interval)",
+            });
+        }
+        Ok(Some(total))
+    }
 }

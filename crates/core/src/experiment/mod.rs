@@ -12,7 +12,7 @@
 //!
 //! The files form layers, each using only those below it: `record`;
 //! `numerical`, `horizon`, `policies`; `controls`; `meta`; `dispatch`;
-//! `job`; `environments`; `registry`, `spec`; `chunks`. This file only
+//! `job`; `environments`; `registry`, `spec`; `chunks`, `memory`. This file only
 //! re-exports.
 
 mod chunks;
@@ -21,6 +21,7 @@ mod dispatch;
 mod environments;
 mod horizon;
 mod job;
+mod memory;
 mod meta;
 mod numerical;
 mod policies;
@@ -28,7 +29,7 @@ mod record;
 mod registry;
 mod spec;
 
-pub use chunks::{CHUNK_RUNS, fold, run_cell, run_chunks, run_chunks_observed};
+pub use chunks::{CHUNK_RUNS, StatsFold, fold, run_cell, run_chunk};
 pub use controls::{
     ControlDecl, ControlKind, ControlSpec, DEFAULT_ADVANTAGE_CLIP, DEFAULT_SEGMENT_STEPS, EXPLORATION_CONTROL,
     EXPLORATION_VALUE, REC_ADVANTAGE, REC_ADVANTAGE_CLIP, REC_RHO, REC_SEGMENT_STEPS, REC_SETTINGS,
@@ -43,6 +44,7 @@ pub use horizon::{
     CURVE_BIN, HORIZON_SETTINGS, Horizon, MAX_CURVE_POINTS, MAX_EPISODE_STEPS, MAX_RUN_STEPS, RUN_EPISODES, RUN_STEPS,
 };
 pub use job::RunObserver;
+pub use memory::CellMemory;
 pub use meta::{META_SECTION, MetaDecl, MetaParam, MetaSlot, MetaSpec};
 pub use numerical::{NumericalError, check_learner};
 pub use policies::{BOLTZMANN_TEMPERATURE, EXPLORATION_POLICY, PolicyDecl, PolicyKind, PolicySpec};

@@ -2,6 +2,8 @@
 
 use std::path::PathBuf;
 
+use super::marker::OwnershipError;
+use super::memory::{Budget, Bytes, MemoryEstimate};
 use crate::config::ConfigError;
 use crate::output::OutputError;
 use crate::output::parts::{AssembleError, PartsError};
@@ -62,17 +64,33 @@ pub enum DriverError {
         /// What it is: the root, home or project directory.
         what: &'static str,
     },
+    /// The run is predicted to need more memory than it may use.
+    #[error(
+        "this run needs {estimate}; that is more than the {} it may use ({}): use fewer threads (--threads), \
+         fewer states (environment.bins) or fewer runs per cell, or set the budget yourself with --max-memory \
+         (max_memory= in Python)",
+        Bytes(budget.bytes), budget.source
+    )]
+    TooMuchMemory {
+        /// The prediction.
+        estimate: Box<MemoryEstimate>,
+        /// What the run may use.
+        budget: Budget,
+    },
+    /// A user's task could not be built to count its states.
+    #[error("cannot build the task to predict the run's memory")]
+    TaskShape(#[source] rec_lambda::settings::SettingError),
     /// `threads` was 0.
     #[error("threads = 0: use at least 1 worker thread (or none given, for one per core)")]
     NoThreads,
-    /// The thread pool could not be started.
-    #[error("cannot start {threads} worker threads")]
+    /// The worker threads could not be started.
+    #[error("cannot start {threads} worker threads: use fewer (--threads)")]
     ThreadPool {
         /// The number asked for.
         threads: usize,
         /// Why.
         #[source]
-        source: rayon::ThreadPoolBuildError,
+        source: std::io::Error,
     },
     /// A run went non-finite (see [`NumericalError`]); no results are written.
     #[error("in the cell {cell}")]
@@ -83,6 +101,9 @@ pub enum DriverError {
         #[source]
         source: NumericalError,
     },
+    /// The output directory is not one rec-lambda may write into.
+    #[error(transparent)]
+    Ownership(#[from] OwnershipError),
     /// A problem with a `parts/` directory.
     #[error(transparent)]
     Parts(#[from] PartsError),

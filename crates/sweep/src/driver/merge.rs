@@ -5,11 +5,13 @@ use std::path::{Path, PathBuf};
 
 use super::error::DriverError;
 use super::lock::DirLock;
+use super::marker::{OutputKind, OutputMarker};
 use super::out_dir::check_out;
-use super::run::write_result_files;
-use super::timing::Timing;
+use super::ownership::Claim;
+use super::results;
+use super::timing::{ItemRecord, Timing};
 use crate::config::Experiment;
-use crate::output::parts::{self, CRATE_VERSION, PartsConfig, assemble, config_hash};
+use crate::output::parts::{self, AssembleError, CRATE_VERSION, PartsConfig, check_complete, config_hash};
 use crate::output::q_tables::{self, ShardTables};
 
 /// What a [`merge`] did.
@@ -33,10 +35,11 @@ pub struct MergeReport {
 /// Refuses, naming the directory, shards of different experiments or of
 /// another version of rec-lambda, a shard still being written by a run, a
 /// directory given twice, an `out` that is one of the inputs or that
-/// [`check_out`] refuses; refuses,
+/// [`Claim::check`] refuses (with `force`, rec-lambda's own results of
+/// another configuration in `out` are replaced); refuses,
 /// naming the shard, a missing shard. `out` is only created (and
 /// locked) once the shards are known to be complete.
-pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, DriverError> {
+pub fn merge(inputs: &[PathBuf], out: &Path, force: bool) -> Result<MergeReport, DriverError> {
     check_out(out)?;
     check_merge_dirs(inputs, out)?;
     let mut first: Option<(&PathBuf, PartsConfig)> = None;
@@ -68,7 +71,8 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, DriverError>
         } else {
             first = Some((dir, config));
         }
-        shard_tables.push(ShardTables { dir: dir.clone(), items: found.iter().map(|p| p.item.clone()).collect() });
+        shard_tables
+            .push(ShardTables { dir: dir.clone(), items: found.iter().map(|p| p.header.item.clone()).collect() });
         all.append(&mut found);
     }
     let (first_dir, config) = first.ok_or(DriverError::NoInputs)?;
@@ -77,15 +81,22 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, DriverError>
     if config_hash(&experiment) != config.config_hash {
         return Err(DriverError::Rehashed { dir: first_dir.clone() });
     }
-    let stats = assemble(&experiment, config.shards, &all)?;
+    let marker = OutputMarker::results(OutputKind::Merge, &experiment);
+    Claim::check(out, marker.clone(), force)?;
+    check_complete(&experiment, config.shards, all.iter().map(|p| &p.header.item)).map_err(AssembleError::from)?;
     let tables = q_tables::gather(&experiment, config.shards, &shard_tables)?;
     let _lock = DirLock::exclusive(out)?;
+    Claim::check(out, marker, force)?.take()?;
     let tables_merged = tables.write(out)?;
     // Nothing is computed by a merge: every part was computed by a shard.
-    let seconds = all.iter().map(|p| p.seconds).sum();
-    let agent_steps = stats.iter().map(|s| s.agent_steps).sum();
-    let timing = Timing::new(&experiment, &all, &vec![false; all.len()], 0, seconds, agent_steps);
-    write_result_files(out, &experiment, &stats, &timing)?;
+    let records: Vec<ItemRecord> =
+        all.iter().map(|p| ItemRecord { cell: p.header.item.cell, seconds: p.header.seconds, fresh: false }).collect();
+    let seconds = records.iter().map(|r| r.seconds).sum();
+    let mut timing = None;
+    results::write(out, &experiment, config.shards, &all, |agent_steps| {
+        timing.insert(Timing::new(&experiment, &records, 0, seconds, agent_steps)).clone()
+    })?;
+    let timing = timing.expect("results::write makes the timing");
     Ok(MergeReport { experiment, inputs: inputs.len(), timing, tables_merged })
 }
 

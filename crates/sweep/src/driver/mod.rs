@@ -16,9 +16,15 @@
 //! | `options.rs` | [`RunOptions`] and [`Shard`]: where and how a run works |
 //! | `progress.rs` | [`Progress`]: what a run tells its front end |
 //! | `run.rs` | [`run`](fn@run) and its [`RunReport`] |
+//! | `schedule.rs` | a run's chunks on its threads, folded in order, in bounded memory |
+//! | `results.rs` | the result files from the parts on disk, a cell at a time |
 //! | `merge.rs` | [`merge`](fn@merge) and its [`MergeReport`] |
 //! | `error.rs` | [`DriverError`], for both |
 //! | `lock.rs` | [`DirLock`], the output directory's lock |
+//! | `memory.rs` | [`estimate`] and [`Budget`]: a run's memory, predicted and bounded |
+//! | `out_dir.rs` | [`check_out`]: directories never written into |
+//! | `marker.rs` | [`OutputMarker`], the [`MARKER_FILE`] of the directories rec-lambda owns, and [`OwnershipError`] |
+//! | `ownership.rs` | [`Claim`]: which directories rec-lambda writes into |
 //! | `timing.rs` | [`Timing`], `timing.json` |
 //!
 //! Both hold an exclusive [`DirLock`] on their output directory while they
@@ -53,18 +59,26 @@
 
 mod error;
 mod lock;
+mod marker;
+mod memory;
 mod merge;
 mod options;
 mod out_dir;
+mod ownership;
 mod progress;
+mod results;
 mod run;
+mod schedule;
 mod timing;
 
 pub use error::DriverError;
 pub use lock::DirLock;
+pub use marker::{MARKER_FILE, OutputKind, OutputMarker, OwnershipError};
+pub use memory::{BASE_BYTES, Budget, Bytes, MemoryEstimate, estimate, parse_size};
 pub use merge::{MergeReport, merge};
 pub use options::{InvalidShard, MAX_SHARDS, RunOptions, Shard};
 pub use out_dir::{check_out, resolve};
+pub use ownership::Claim;
 pub use progress::{NoProgress, Progress};
 pub use run::{RunReport, run};
 pub use timing::{CellTiming, TIMING_FILE, Timing};

@@ -94,12 +94,15 @@ pub struct RunOptions {
     /// Nothing else changes: not the result files, not the configuration
     /// hash, not a random draw.
     pub save_q: bool,
+    /// The memory the run may use, in bytes, instead of what the system
+    /// says is available ([`Budget::detect`](super::Budget::detect)).
+    pub max_memory: Option<u64>,
 }
 
 impl RunOptions {
     /// All the work into `out`, on every core, refusing foreign parts.
     pub fn new(out: impl Into<PathBuf>) -> Self {
-        Self { out: out.into(), threads: None, shard: None, force: false, save_q: false }
+        Self { out: out.into(), threads: None, shard: None, force: false, save_q: false, max_memory: None }
     }
 
     /// On `threads` worker threads.
@@ -123,6 +126,12 @@ impl RunOptions {
     /// Save the learned Q tables and greedy policies (see [`RunOptions::save_q`]).
     pub fn save_q(mut self, save_q: bool) -> Self {
         self.save_q = save_q;
+        self
+    }
+
+    /// With a memory budget of `bytes` ([`RunOptions::max_memory`]).
+    pub fn max_memory(mut self, bytes: u64) -> Self {
+        self.max_memory = Some(bytes);
         self
     }
 }

@@ -5,7 +5,6 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::config::Experiment;
-use crate::output::parts::FinishedItem;
 use crate::output::write_atomically;
 
 use super::error::DriverError;
@@ -42,18 +41,28 @@ pub struct CellTiming {
     /// Computed (at least in part) by this invocation, not read back from
     /// `parts/` (resumed) or merged from shards.
     pub computed_now: bool,
-    /// Wall time of the cell's computation, in seconds, whenever it happened.
+    /// Compute time of the cell, in thread-seconds (its chunks' times
+    /// summed), whenever it happened.
     pub seconds: f64,
 }
 
+/// How one work item went, for [`Timing`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct ItemRecord {
+    /// Its cell.
+    pub cell: usize,
+    /// Compute time of its chunks, summed, in seconds.
+    pub seconds: f64,
+    /// Computed by this invocation, not read back.
+    pub fresh: bool,
+}
+
 impl Timing {
-    /// The timing of the `finished` items (`fresh[i]` tells whether
-    /// `finished[i]` was computed now), `agent_steps` taken in
+    /// The timing of the finished `items`, `agent_steps` taken in
     /// `wall_time_seconds` on `threads` threads.
     pub(super) fn new(
         experiment: &Experiment,
-        finished: &[FinishedItem],
-        fresh: &[bool],
+        items: &[ItemRecord],
         threads: usize,
         wall_time_seconds: f64,
         agent_steps: u64,
@@ -63,11 +72,11 @@ impl Timing {
             .iter()
             .enumerate()
             .map(|(cell, c)| {
-                let mine = || finished.iter().zip(fresh).filter(move |(p, _)| p.item.cell == cell);
+                let mine = || items.iter().filter(move |r| r.cell == cell);
                 CellTiming {
                     key: c.spec.key(),
-                    computed_now: mine().any(|(_, f)| *f),
-                    seconds: mine().map(|(p, _)| p.seconds).sum(),
+                    computed_now: mine().any(|r| r.fresh),
+                    seconds: mine().map(|r| r.seconds).sum(),
                 }
             })
             .collect();

@@ -9,10 +9,10 @@ pub mod owned;
 pub mod parts;
 pub mod q_tables;
 
-pub use atomic::{OutputError, write_atomically};
+pub use atomic::{AtomicFile, OutputError, write_atomically};
 
 use std::fs;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
@@ -20,6 +20,17 @@ use crate::config::Experiment;
 use crate::schema::{self, BIN, CI95_HIGH, CI95_LOW, END, MEAN, RUNS, STATE, sem_column};
 use rec_lambda::experiment::{CellStats, Horizon, MetricNames};
 use rec_lambda::stats::RunningStats;
+
+/// `summary.csv`: one row per cell.
+pub const SUMMARY_FILE: &str = "summary.csv";
+/// `curves.csv`: one row per cell and curve bin.
+pub const CURVES_FILE: &str = "curves.csv";
+/// `states.csv`: one row per cell and state.
+pub const STATES_FILE: &str = "states.csv";
+/// `manifest.json`: the experiment as run.
+pub const MANIFEST_FILE: &str = "manifest.json";
+/// Every file [`write_results`] writes.
+pub const RESULT_FILES: [&str; 4] = [SUMMARY_FILE, CURVES_FILE, STATES_FILE, MANIFEST_FILE];
 
 /// The header of `summary.csv` for an experiment with these settings columns
 /// and metrics: the settings, then [`RUNS`], [`MEAN`] with its standard error
@@ -52,7 +63,8 @@ fn with_sem(metric: &str) -> [String; 2] {
 
 /// Writes the result files of `experiment` into `dir` (created if needed):
 /// `summary.csv`, `curves.csv`, `states.csv` and `manifest.json`.
-/// `stats[i]` belongs to `experiment.cells[i]`.
+/// `stats[i]` belongs to `experiment.cells[i]`. [`ResultsWriter`] does the
+/// same one cell at a time.
 ///
 /// Every byte depends on the experiment and the statistics only, so a
 /// resumed run or a merge of shards writes the same files as one
@@ -64,32 +76,76 @@ fn with_sem(metric: &str) -> [String; 2] {
 /// `dir` cannot be created, or a file in it cannot be written or renamed
 /// into place; the error names the path.
 pub fn write_results(dir: &Path, experiment: &Experiment, stats: &[CellStats]) -> Result<(), OutputError> {
-    let names = &experiment.metrics;
-    fs::create_dir_all(dir).map_err(|source| OutputError { path: dir.into(), source })?;
-    write_atomically(&dir.join("summary.csv"), &summary_csv(experiment, names, stats))?;
-    write_atomically(&dir.join("curves.csv"), &curves_csv(experiment, names, stats))?;
-    write_atomically(&dir.join("states.csv"), &states_csv(experiment, names, stats))?;
-    write_atomically(&dir.join("manifest.json"), &manifest_json(experiment, names, stats))
+    let mut writer = ResultsWriter::create(dir, experiment)?;
+    for cell in stats {
+        writer.cell(cell)?;
+    }
+    writer.finish()
 }
 
-fn summary_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]) -> Vec<u8> {
-    let mut csv = csv::Writer::from_writer(Vec::new());
-    write_row(&mut csv, summary_header(&experiment.columns, names));
-    for (cell, stats) in experiment.cells.iter().zip(stats) {
+/// The result files of [`write_results`], written one cell at a time, so
+/// that only one cell's statistics need be in memory: the CSV files are
+/// streamed to temporary files and all renamed into place by
+/// [`finish`](Self::finish) (a writer dropped unfinished changes no result
+/// file).
+pub struct ResultsWriter<'a> {
+    dir: PathBuf,
+    experiment: &'a Experiment,
+    summary: csv::Writer<AtomicFile>,
+    curves: csv::Writer<AtomicFile>,
+    states: csv::Writer<AtomicFile>,
+    /// Cells written so far.
+    cells: usize,
+    agent_steps: u64,
+}
+
+impl<'a> ResultsWriter<'a> {
+    /// Creates `dir` if needed and the temporary files, with their headers.
+    ///
+    /// # Errors
+    /// `dir` or a file cannot be created or written; the error names it.
+    pub fn create(dir: &Path, experiment: &'a Experiment) -> Result<Self, OutputError> {
+        let names = &experiment.metrics;
+        fs::create_dir_all(dir).map_err(|source| OutputError { path: dir.into(), source })?;
+        let open = |name: &str| AtomicFile::create(&dir.join(name)).map(csv::Writer::from_writer);
+        let mut writer = Self {
+            dir: dir.into(),
+            experiment,
+            summary: open(SUMMARY_FILE)?,
+            curves: open(CURVES_FILE)?,
+            states: open(STATES_FILE)?,
+            cells: 0,
+            agent_steps: 0,
+        };
+        let mut states_header = experiment.columns.clone();
+        states_header.push(STATE.into());
+        for name in &names.state {
+            states_header.extend(with_sem(name));
+        }
+        write_row(&mut writer.summary, summary_header(&experiment.columns, names))?;
+        write_row(&mut writer.curves, curves_header(&experiment.columns, names))?;
+        write_row(&mut writer.states, states_header)?;
+        Ok(writer)
+    }
+
+    /// Writes the rows of the next cell (in the experiment's order).
+    ///
+    /// # Errors
+    /// A file cannot be written; the error names it.
+    ///
+    /// # Panics
+    /// If every cell was written already.
+    pub fn cell(&mut self, stats: &CellStats) -> Result<(), OutputError> {
+        let cell = &self.experiment.cells[self.cells];
+        let names = &self.experiment.metrics;
+        self.cells += 1;
+        self.agent_steps += stats.agent_steps;
         let main = &stats.summary[0];
         let (low, high) = schema::ci95(main);
         let mut row = cell.labels.clone();
         row.extend([stats.runs().to_string(), num(main.mean()), num(main.sem()), num(low), num(high)]);
         row.extend(stats.summary[1..].iter().flat_map(mean_sem));
-        write_row(&mut csv, row);
-    }
-    csv.into_inner().expect("writing to memory cannot fail")
-}
-
-fn curves_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]) -> Vec<u8> {
-    let mut csv = csv::Writer::from_writer(Vec::new());
-    write_row(&mut csv, curves_header(&experiment.columns, names));
-    for (cell, stats) in experiment.cells.iter().zip(stats) {
+        write_row(&mut self.summary, row)?;
         let length = match cell.spec.horizon {
             Horizon::Steps { steps } => steps,
             Horizon::Episodes { episodes, .. } => episodes,
@@ -99,23 +155,10 @@ fn curves_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats])
             let mut row = cell.labels.clone();
             row.extend([bin.to_string(), end.to_string()]);
             row.extend(padded(metrics, names.curve.len()));
-            write_row(&mut csv, row);
+            write_row(&mut self.curves, row)?;
         }
-    }
-    csv.into_inner().expect("writing to memory cannot fail")
-}
-
-/// Per-state values at the end of the runs, for cells that learn any; a
-/// metric a cell does not have is left empty.
-fn states_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]) -> Vec<u8> {
-    let mut csv = csv::Writer::from_writer(Vec::new());
-    let mut header = experiment.columns.clone();
-    header.push(STATE.into());
-    for name in &names.state {
-        header.extend(with_sem(name));
-    }
-    write_row(&mut csv, header);
-    for (cell, stats) in experiment.cells.iter().zip(stats) {
+        // Per-state values at the end of the runs, for the states a cell
+        // learned any of; a metric a cell does not have is left empty.
         for (state, metrics) in stats.states.iter().enumerate() {
             if metrics.iter().all(|m| m.count() == 0) {
                 continue;
@@ -123,16 +166,32 @@ fn states_csv(experiment: &Experiment, names: &MetricNames, stats: &[CellStats])
             let mut row = cell.labels.clone();
             row.push(state.to_string());
             row.extend(padded(metrics, names.state.len()));
-            write_row(&mut csv, row);
+            write_row(&mut self.states, row)?;
         }
+        Ok(())
     }
-    csv.into_inner().expect("writing to memory cannot fail")
+
+    /// Writes `manifest.json` and renames every file into place.
+    ///
+    /// # Errors
+    /// A file cannot be written or renamed; the error names it.
+    ///
+    /// # Panics
+    /// If not every cell was written.
+    pub fn finish(self) -> Result<(), OutputError> {
+        assert_eq!(self.cells, self.experiment.cells.len(), "every cell's statistics are written");
+        for csv in [self.summary, self.curves, self.states] {
+            commit(csv)?;
+        }
+        let manifest = manifest_json(self.experiment, &self.experiment.metrics, self.agent_steps);
+        write_atomically(&self.dir.join(MANIFEST_FILE), &manifest)
+    }
 }
 
 /// The experiment as run: its settings, every cell's resolved settings and
 /// key, the configuration hash, seed, runs, crate version and the agent
 /// steps of all the runs. Nothing about the invocation that wrote it.
-fn manifest_json(experiment: &Experiment, names: &MetricNames, stats: &[CellStats]) -> Vec<u8> {
+fn manifest_json(experiment: &Experiment, names: &MetricNames, agent_steps: u64) -> Vec<u8> {
     #[derive(Serialize)]
     struct Cell<'a> {
         labels: &'a [String],
@@ -158,7 +217,7 @@ fn manifest_json(experiment: &Experiment, names: &MetricNames, stats: &[CellStat
         config_hash: format!("{:016x}", parts::config_hash(experiment)),
         seed: experiment.seed,
         runs: experiment.runs,
-        agent_steps: stats.iter().map(|s| s.agent_steps).sum(),
+        agent_steps,
         columns: &experiment.columns,
         metrics: names,
         settings: &experiment.settings,
@@ -191,6 +250,24 @@ fn num(x: f64) -> String {
     x.to_string()
 }
 
-fn write_row(csv: &mut csv::Writer<Vec<u8>>, row: Vec<String>) {
-    csv.write_record(row).expect("writing to memory cannot fail");
+/// Flushes `csv` and renames its file into place.
+fn commit(mut csv: csv::Writer<AtomicFile>) -> Result<(), OutputError> {
+    csv.flush().map_err(|e| csv.get_ref().error(e))?;
+    match csv.into_inner() {
+        Ok(file) => file.commit(),
+        Err(e) => {
+            let source = std::io::Error::new(e.error().kind(), e.error().to_string());
+            Err(e.into_inner().get_ref().error(source))
+        }
+    }
+}
+
+fn write_row(csv: &mut csv::Writer<AtomicFile>, row: Vec<String>) -> Result<(), OutputError> {
+    csv.write_record(row).map_err(|e| {
+        let source = match e.into_kind() {
+            csv::ErrorKind::Io(source) => source,
+            other => std::io::Error::other(format!("{other:?}")),
+        };
+        csv.get_ref().error(source)
+    })
 }

@@ -58,33 +58,67 @@ pub fn is_written_name(name: &str, ext: &str) -> bool {
     }
 }
 
+/// A directory of files rec-lambda wrote, checked and ready to be removed
+/// ([`Removal::check`], then [`Removal::apply`]): checking every directory
+/// of a replacement first lets a refusal delete nothing.
+#[derive(Debug)]
+pub struct Removal {
+    dir: PathBuf,
+    files: Vec<PathBuf>,
+}
+
+impl Removal {
+    /// `dir`, whose entries must all be regular files named as
+    /// [`is_written_name`] says for `ext`; otherwise the error lists (the
+    /// first few of) the other entries.
+    ///
+    /// # Errors
+    /// [`RemoveError::NotWritten`], or the directory cannot be read.
+    pub fn check(dir: &Path, ext: &str) -> Result<Self, RemoveError> {
+        let io = |path: &Path| {
+            let path = path.to_path_buf();
+            move |source| OutputError { path, source }
+        };
+        let mut files = Vec::new();
+        let mut others = Vec::new();
+        for entry in fs::read_dir(dir).map_err(io(dir))? {
+            let entry = entry.map_err(io(dir))?;
+            let name = entry.file_name().to_string_lossy().into_owned();
+            let is_file = entry.file_type().map_err(io(&entry.path()))?.is_file();
+            if is_file && is_written_name(&name, ext) { files.push(entry.path()) } else { others.push(name) }
+        }
+        if !others.is_empty() {
+            others.sort();
+            let shown = others.iter().take(5).cloned().collect::<Vec<_>>().join(", ");
+            let more = if others.len() > 5 { format!(" and {} more", others.len() - 5) } else { String::new() };
+            return Err(NotWritten { dir: dir.into(), why: format!("it holds {shown}{more}") }.into());
+        }
+        Ok(Self { dir: dir.into(), files })
+    }
+
+    /// Removes the checked files, then the directory.
+    ///
+    /// # Errors
+    /// A file or the directory cannot be removed (a file put there since
+    /// the check keeps the directory).
+    pub fn apply(self) -> Result<(), RemoveError> {
+        let io = |path: &Path| {
+            let path = path.to_path_buf();
+            move |source| OutputError { path, source }
+        };
+        for path in &self.files {
+            fs::remove_file(path).map_err(io(path))?;
+        }
+        Ok(fs::remove_dir(&self.dir).map_err(io(&self.dir))?)
+    }
+}
+
 /// Removes `dir` and the files in it, which must all be regular files named
-/// as [`is_written_name`] says for `ext`; otherwise nothing is removed and
-/// the error lists (the first few of) the other entries.
+/// as [`is_written_name`] says for `ext` ([`Removal`]); otherwise nothing
+/// is removed.
 ///
 /// # Errors
 /// [`RemoveError::NotWritten`], or the directory cannot be read or removed.
 pub fn remove_written(dir: &Path, ext: &str) -> Result<(), RemoveError> {
-    let io = |path: &Path| {
-        let path = path.to_path_buf();
-        move |source| OutputError { path, source }
-    };
-    let mut ours = Vec::new();
-    let mut others = Vec::new();
-    for entry in fs::read_dir(dir).map_err(io(dir))? {
-        let entry = entry.map_err(io(dir))?;
-        let name = entry.file_name().to_string_lossy().into_owned();
-        let is_file = entry.file_type().map_err(io(&entry.path()))?.is_file();
-        if is_file && is_written_name(&name, ext) { ours.push(entry.path()) } else { others.push(name) }
-    }
-    if !others.is_empty() {
-        others.sort();
-        let shown = others.iter().take(5).cloned().collect::<Vec<_>>().join(", ");
-        let more = if others.len() > 5 { format!(" and {} more", others.len() - 5) } else { String::new() };
-        return Err(NotWritten { dir: dir.into(), why: format!("it holds {shown}{more}") }.into());
-    }
-    for path in &ours {
-        fs::remove_file(path).map_err(io(path))?;
-    }
-    Ok(fs::remove_dir(dir).map_err(io(dir))?)
+    Removal::check(dir, ext)?.apply()
 }

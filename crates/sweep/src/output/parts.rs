@@ -14,14 +14,17 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use super::atomic::{OutputError, write_atomically};
+use super::atomic::{AtomicFile, OutputError, write_atomically};
 use super::owned::{NotWritten, RemoveError, remove_written};
 use crate::config::Experiment;
 use rec_lambda::experiment::{CHUNK_RUNS, CellStats};
 
+/// The directory of parts inside an output directory.
+pub const PARTS_DIR: &str = "parts";
+
 /// One unit of work: chunks `chunks` of cell `cell` (chunk `k` is runs
 /// `k·CHUNK_RUNS ..`).
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct WorkItem {
     /// Index into the experiment's cells.
     pub cell: usize,
@@ -94,6 +97,18 @@ pub struct FinishedItem {
     /// The statistics, in chunk order.
     pub stats: Vec<CellStats>,
     /// Wall time of the item, in seconds.
+    pub seconds: f64,
+}
+
+/// A part's [`FinishedItem`] without its statistics: what it says about
+/// itself, read without holding its statistics in memory.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct PartHeader {
+    /// The configuration it belongs to.
+    pub config_hash: u64,
+    /// What was computed.
+    pub item: WorkItem,
+    /// Compute time of the item, in seconds.
     pub seconds: f64,
 }
 
@@ -298,7 +313,7 @@ impl PartStore {
         shard: Option<usize>,
         force: bool,
     ) -> Result<Self, PartsError> {
-        let dir = out.join("parts");
+        let dir = out.join(PARTS_DIR);
         let config_hash = config_hash(experiment);
         let config_file = dir.join("config.json");
         if let Some(found) = read_config(&config_file)? {
@@ -347,22 +362,35 @@ impl PartStore {
         self.config_hash
     }
 
-    /// The finished part of `item`, if an earlier invocation wrote it.
+    /// The part of `item` saved in this directory, if there is one of this
+    /// configuration; streamed from the file, so only its statistics are
+    /// held in memory.
+    ///
+    /// # Errors
+    /// The file exists but cannot be read or parsed; the error names it.
     pub fn load(&self, item: &WorkItem) -> Result<Option<FinishedItem>, PartsError> {
-        let path = self.dir.join(item.file_name());
-        let part = match fs::read(&path) {
-            Ok(bytes) => parse::<FinishedItem>(&path, &bytes)?,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-            Err(e) => return Err(read_error(&path)(e)),
-        };
-        Ok((part.config_hash == self.config_hash && part.item == *item).then_some(part))
+        let part: Option<FinishedItem> = read_part(&self.dir.join(item.file_name()))?;
+        Ok(part.filter(|p| p.config_hash == self.config_hash && p.item == *item))
     }
 
-    /// Writes a finished part.
+    /// [`load`](Self::load)'s header alone: whether `item` is done, and how
+    /// long it took, without reading its statistics into memory.
+    ///
+    /// # Errors
+    /// As [`load`](Self::load).
+    pub fn load_header(&self, item: &WorkItem) -> Result<Option<PartHeader>, PartsError> {
+        let header: Option<PartHeader> = read_part(&self.dir.join(item.file_name()))?;
+        Ok(header.filter(|p| p.config_hash == self.config_hash && p.item == *item))
+    }
+
+    /// Saves `part` atomically, streamed to its file.
+    ///
+    /// # Errors
+    /// The file cannot be written; the error names it.
     pub fn save(&self, part: &FinishedItem) -> Result<(), PartsError> {
-        let path = self.dir.join(part.item.file_name());
-        let json = serde_json::to_vec(part).expect("a part serialises");
-        Ok(write_atomically(&path, &json)?)
+        let mut file = AtomicFile::create(&self.dir.join(part.item.file_name()))?;
+        serde_json::to_writer(&mut file, part).map_err(|e| file.error(e.into()))?;
+        Ok(file.commit()?)
     }
 }
 
@@ -382,6 +410,21 @@ fn parse<T: serde::de::DeserializeOwned>(path: &Path, bytes: &[u8]) -> Result<T,
     serde_json::from_slice(bytes).map_err(|source| PartsError::Damaged { path: path.into(), source })
 }
 
+/// The part (or its header) in file `path`, streamed; `None` if there is no such file.
+fn read_part<T: serde::de::DeserializeOwned>(path: &Path) -> Result<Option<T>, PartsError> {
+    let file = match fs::File::open(path) {
+        Ok(file) => file,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(read_error(path)(e)),
+    };
+    let mut reader = std::io::BufReader::new(file);
+    match serde_json::from_reader(&mut reader) {
+        Ok(part) => Ok(Some(part)),
+        Err(e) if e.is_io() => Err(read_error(path)(e.into())),
+        Err(source) => Err(PartsError::Damaged { path: path.into(), source }),
+    }
+}
+
 fn read_config(path: &Path) -> Result<Option<PartsConfig>, PartsError> {
     match fs::read(path) {
         Ok(bytes) => parse(path, &bytes).map(Some),
@@ -390,9 +433,46 @@ fn read_config(path: &Path) -> Result<Option<PartsConfig>, PartsError> {
     }
 }
 
-/// Reads the configuration and every part of a (shard's) output directory.
-pub fn read_dir(out: &Path) -> Result<(PartsConfig, Vec<FinishedItem>), PartsError> {
-    let dir = out.join("parts");
+/// A finished part on disk: its header, and its file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PartSource {
+    /// What the part says about itself.
+    pub header: PartHeader,
+    /// Its file, in some output directory's `parts/`.
+    pub path: PathBuf,
+}
+
+impl PartSource {
+    /// The part, statistics and all, streamed from its file.
+    ///
+    /// # Errors
+    /// The file is gone, unreadable, damaged, or no longer the part its
+    /// header said (rewritten since); the error names it.
+    pub fn load(&self) -> Result<FinishedItem, PartsError> {
+        match read_part::<FinishedItem>(&self.path)? {
+            Some(part) if part.config_hash == self.header.config_hash && part.item == self.header.item => Ok(part),
+            Some(_) => Err(PartsError::ForeignPart { path: self.path.clone() }),
+            None => Err(read_error(&self.path)(std::io::ErrorKind::NotFound.into())),
+        }
+    }
+}
+
+impl PartStore {
+    /// Where `item`'s part is saved in this directory (whether it is there or not).
+    pub fn source(&self, header: PartHeader) -> PartSource {
+        let path = self.dir.join(header.item.file_name());
+        PartSource { header, path }
+    }
+}
+
+/// Reads the configuration and the header of every part of a (shard's)
+/// output directory; the statistics stay on disk.
+///
+/// # Errors
+/// There is no `parts/config.json`, a file cannot be read or parsed, or a
+/// part belongs to another configuration; the error names it.
+pub fn read_dir(out: &Path) -> Result<(PartsConfig, Vec<PartSource>), PartsError> {
+    let dir = out.join(PARTS_DIR);
     let config_file = dir.join("config.json");
     let config = read_config(&config_file)?.ok_or_else(|| PartsError::NotAnOutput { dir: out.into() })?;
     let mut parts = Vec::new();
@@ -404,40 +484,29 @@ pub fn read_dir(out: &Path) -> Result<(PartsConfig, Vec<FinishedItem>), PartsErr
         .collect();
     names.sort();
     for path in names {
-        let bytes = fs::read(&path).map_err(read_error(&path))?;
-        let part: FinishedItem = parse(&path, &bytes)?;
-        if part.config_hash != config.config_hash {
+        let header: PartHeader =
+            read_part(&path)?.ok_or_else(|| read_error(&path)(std::io::ErrorKind::NotFound.into()))?;
+        if header.config_hash != config.config_hash {
             return Err(PartsError::ForeignPart { path });
         }
-        parts.push(part);
+        parts.push(PartSource { header, path });
     }
     Ok((config, parts))
 }
 
-/// Every cell's statistics from the parts of a complete plan: for each cell,
-/// its parts' statistics folded in chunk order. Errors name what is missing.
-pub fn assemble(
+/// Checks that `done` (the finished items) cover the plan of `experiment`
+/// over `shards`.
+///
+/// # Errors
+/// [`MissingParts`], naming the shards and cells without a part.
+pub fn check_complete<'a>(
     experiment: &Experiment,
     shards: usize,
-    parts: &[FinishedItem],
-) -> Result<Vec<CellStats>, AssembleError> {
-    let missing: Vec<WorkItem> =
-        plan(experiment, shards).into_iter().filter(|item| !parts.iter().any(|p| p.item == *item)).collect();
-    if !missing.is_empty() {
-        return Err(MissingParts { items: missing, shards }.into());
-    }
-    let mut cells = Vec::with_capacity(experiment.cells.len());
-    for cell in 0..experiment.cells.len() {
-        let mut mine: Vec<&FinishedItem> = parts.iter().filter(|p| p.item.cell == cell).collect();
-        mine.sort_by_key(|p| p.item.chunks.start);
-        mine.dedup_by_key(|p| p.item.chunks.start);
-        let runs = 0..experiment.runs;
-        let stats = rec_lambda::experiment::fold(mine.iter().flat_map(|p| p.stats.iter().cloned()), runs)
-            .map_err(AssembleError::Numerical)?
-            .expect("a planned cell has at least one chunk");
-        cells.push(stats);
-    }
-    Ok(cells)
+    done: impl Iterator<Item = &'a WorkItem>,
+) -> Result<(), MissingParts> {
+    let done: std::collections::HashSet<&WorkItem> = done.collect();
+    let missing: Vec<WorkItem> = plan(experiment, shards).into_iter().filter(|item| !done.contains(item)).collect();
+    if missing.is_empty() { Ok(()) } else { Err(MissingParts { items: missing, shards }) }
 }
 
 /// Why parts cannot be assembled into results.

@@ -31,7 +31,7 @@ use std::sync::Mutex;
 use serde::{Deserialize, Serialize};
 
 use super::atomic::{OutputError, write_atomically};
-use super::owned::{NotWritten, RemoveError, remove_written};
+use super::owned::{NotWritten, Removal, RemoveError, remove_written};
 use super::parts::{CRATE_VERSION, WorkItem, chunk_count, plan};
 use crate::config::Experiment;
 use rec_lambda::agent::QLambda;
@@ -349,6 +349,15 @@ pub fn clear_stale(out: &Path, config: &TablesConfig) -> Result<(), TablesError>
 /// rec-lambda does not write), [`TablesError::Damaged`], or the directory
 /// cannot be read or removed.
 pub fn remove_own_tables(dir: &Path) -> Result<(), TablesError> {
+    Ok(check_own_tables(dir)?.apply()?)
+}
+
+/// What [`remove_own_tables`] would remove from `dir`, checked, nothing
+/// removed yet.
+///
+/// # Errors
+/// As [`remove_own_tables`].
+pub fn check_own_tables(dir: &Path) -> Result<Removal, TablesError> {
     if TablesConfig::read(dir)?.is_none() {
         let empty =
             fs::read_dir(dir).map_err(|source| TablesError::Read { path: dir.into(), source })?.next().is_none();
@@ -357,7 +366,7 @@ pub fn remove_own_tables(dir: &Path) -> Result<(), TablesError> {
             return Err(NotWritten { dir: dir.into(), why }.into());
         }
     }
-    Ok(remove_written(dir, "csv")?)
+    Ok(Removal::check(dir, "csv")?)
 }
 
 /// One shard's output directory and the work items its parts hold.
