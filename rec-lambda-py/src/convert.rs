@@ -3,7 +3,7 @@
 
 use std::error::Error;
 
-use pyo3::exceptions::{PyOSError, PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyFileExistsError, PyMemoryError, PyOSError, PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use rec_lambda_sweep::config::{ConfigError, Experiment, Override};
@@ -119,12 +119,19 @@ pub fn value_error(e: &dyn Error) -> PyErr {
     PyValueError::new_err(chain(e))
 }
 
-/// A runtime (or, for files, OS) error with the message chain of `e`.
+/// A runtime (or, for files, OS; for a directory rec-lambda does not own,
+/// `FileExistsError`; for a run that does not fit, `MemoryError`) error
+/// with the message chain of `e`.
 pub fn runtime_error(e: &rec_lambda_sweep::driver::DriverError) -> PyErr {
-    use rec_lambda_sweep::driver::DriverError;
+    use rec_lambda_sweep::driver::{DriverError, OwnershipError};
     match e {
         DriverError::Read { .. } | DriverError::Write { .. } | DriverError::Lock { .. } => PyOSError::new_err(chain(e)),
         DriverError::NoThreads | DriverError::ProtectedOut { .. } => PyValueError::new_err(chain(e)),
+        DriverError::TooMuchMemory { .. } => PyMemoryError::new_err(chain(e)),
+        DriverError::Ownership(OwnershipError::NotOurs { .. } | OwnershipError::NotADirectory { .. }) => {
+            PyFileExistsError::new_err(chain(e))
+        }
+        DriverError::Ownership(OwnershipError::Io { .. } | OwnershipError::Remove(_)) => PyOSError::new_err(chain(e)),
         _ => PyRuntimeError::new_err(chain(e)),
     }
 }

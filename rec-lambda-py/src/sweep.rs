@@ -45,9 +45,10 @@ impl Progress for PyProgress {
 /// to `out`. `config` is the TOML text of an experiment file or a dict of
 /// the same settings; `overrides` a list of `"section.key=value"` strings
 /// or `(key, value)` pairs, applied before `runs` and `seed`, as `--set`,
-/// `--runs` and `--seed`. Returns what the run did, as a dict.
+/// `--runs` and `--seed`; `max_memory` (bytes, or a size such as `"4G"`)
+/// is `--max-memory`. Returns what the run did, as a dict.
 #[pyfunction]
-#[pyo3(signature = (config, out, *, origin=None, overrides=Vec::new(), runs=None, seed=None, threads=None, shard=None, force=false, progress=None))]
+#[pyo3(signature = (config, out, *, origin=None, overrides=Vec::new(), runs=None, seed=None, threads=None, shard=None, force=false, max_memory=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn run_experiment<'py>(
     py: Python<'py>,
@@ -60,6 +61,7 @@ pub fn run_experiment<'py>(
     threads: Option<&Bound<'py, PyAny>>,
     shard: Option<&Bound<'py, PyAny>>,
     force: bool,
+    max_memory: Option<&Bound<'py, PyAny>>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let table = if let Ok(text) = config.cast::<PyString>() {
@@ -114,6 +116,9 @@ pub fn run_experiment<'py>(
         };
         options = options.shard(shard);
     }
+    if let Some(max_memory) = max_memory {
+        options = options.max_memory(memory_size(max_memory)?);
+    }
     let progress = PyProgress(progress);
     let report = py.detach(|| driver::run(&experiment, &options, &progress)).map_err(|e| convert::runtime_error(&e))?;
     let result = PyDict::new(py);
@@ -130,6 +135,20 @@ pub fn run_experiment<'py>(
     result.set_item("agent_steps", report.timing.agent_steps)?;
     result.set_item("agent_steps_per_second", report.timing.agent_steps_per_second)?;
     Ok(result)
+}
+
+/// `max_memory`: bytes (an `int`) or a size such as `"4G"`, as `--max-memory`.
+fn memory_size(value: &Bound<'_, PyAny>) -> PyResult<u64> {
+    if let Ok(text) = value.cast::<PyString>() {
+        return driver::parse_size(&text.to_cow()?).map_err(|e| PyValueError::new_err(format!("max_memory = {e}")));
+    }
+    let bytes = convert::index("max_memory", value)?;
+    if bytes < 1 {
+        return Err(PyValueError::new_err(format!(
+            "max_memory = {bytes}: give at least 1 byte, or a size such as \"4G\""
+        )));
+    }
+    Ok(bytes as u64)
 }
 
 /// The configuration reference (every key, its type, default and meaning) as Markdown.

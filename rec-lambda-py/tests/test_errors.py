@@ -221,7 +221,44 @@ def test_tables_folders_it_did_not_write_are_kept(tmp_path):
     for folder in ["q", "policy"]:
         (tmp_path / folder).mkdir()
         (tmp_path / folder / "mine.txt").write_text("the user's")
-    with pytest.raises(RuntimeError, match="was not written by rec-lambda"):
+    with pytest.raises(FileExistsError, match="not marked as rec-lambda's .* it holds policy, q"):
         run_experiment(TINY_EXPERIMENT, out=tmp_path, progress=False)
     for folder in ["q", "policy"]:
         assert (tmp_path / folder / "mine.txt").read_text() == "the user's"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["policy", "q"]
+
+
+def test_another_configurations_results_are_replaced_only_with_force(tmp_path):
+    out = tmp_path / "out"
+    run_experiment(TINY_EXPERIMENT, out=out, progress=False)
+    (out / "notes.txt").write_text("the user's")
+    other = dict(TINY_EXPERIMENT, run={"runs": 2, "steps": 12})
+    with pytest.raises(RuntimeError, match="holds the results of `x` written by rec-lambda run"):
+        run_experiment(other, out=out, progress=False)
+    results = run_experiment(other, out=out, force=True, progress=False)
+    assert results.summary["runs"].tolist() == [2]
+    assert (out / "notes.txt").read_text() == "the user's"
+
+
+# The two-goal car at 2000 x 2000 bins grew until the kernel killed it.
+HUGE_CAR = {
+    "name": "car",
+    "environment": {"kind": "two-goal-mountain-car", "bins": [2000, 2000]},
+    "agent": {"alpha": 0.5, "gamma": 1.0, "lambda": 0.5},
+    "exploration": {"policy": "egreedy", "control": "rec-global"},
+    "run": {"runs": 2, "episodes": 2},
+}
+
+
+@pytest.mark.parametrize("max_memory", ["1G", 1 << 30])
+def test_a_plan_above_the_memory_budget_is_a_memory_error(tmp_path, max_memory):
+    out = tmp_path / "out"
+    with pytest.raises(MemoryError, match=r"this run needs about .* 4000000 states × 5 actions.* 1\.0 GiB it may use"):
+        run_experiment(HUGE_CAR, out=out, threads=1, max_memory=max_memory, progress=False)
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("max_memory", ["lots", "-1G", 0, -5])
+def test_a_bad_memory_budget_is_a_value_error(tmp_path, max_memory):
+    with pytest.raises(ValueError, match="max_memory"):
+        run_experiment(TINY_EXPERIMENT, out=tmp_path / "out", max_memory=max_memory, progress=False)

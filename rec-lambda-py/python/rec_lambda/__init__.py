@@ -225,6 +225,7 @@ def run_experiment(
     out: Union[str, os.PathLike, None] = None,
     shard: Union[str, Tuple[int, int], None] = None,
     force: bool = False,
+    max_memory: Union[int, str, None] = None,
     progress: Any = None,
 ) -> Results:
     """Runs an experiment as ``rec-lambda run`` does, and returns its results as numpy arrays.
@@ -241,7 +242,10 @@ def run_experiment(
             ``out/parts`` so that the same call resumes. None: a temporary directory, removed afterwards.
         shard: only this shard's work, ``"I/N"`` or ``(I, N)`` (``--shard``); a shard writes no result files,
             so its Results are empty; combine the shards with ``rec-lambda merge``.
-        force: discard results of another configuration found in ``out`` (``--force``).
+        force: discard rec-lambda's own results of another configuration found in ``out`` (``--force``); files
+            rec-lambda did not write are never deleted.
+        max_memory: the memory the run may use (``--max-memory``), in bytes or as a size such as ``"4G"``; None:
+            what the system, its cgroup and ulimit leave. A run predicted to need more is refused before it starts.
         progress: a progress bar over runs: None (default) shows one when stderr is a terminal (tqdm if
             installed, else a plain one); True or False force it; or a tqdm-like class called with ``total=``.
 
@@ -253,6 +257,10 @@ def run_experiment(
         ValueError: an unknown key, a value out of range, a missing setting (the CLI's messages).
         TypeError: a value of the wrong type.
         OSError: the file cannot be read, or ``out`` cannot be written.
+        FileExistsError: ``out`` holds files rec-lambda did not write (it is neither new, empty nor marked by
+            ``rec-lambda-output.json``).
+        MemoryError: the run is predicted to need more memory than it may use (the message names the estimate and
+            the settings that drive it); nothing was written.
         RuntimeError: ``out`` is locked by another run, or holds results of another configuration.
     """
     if isinstance(experiment, Mapping):
@@ -290,6 +298,7 @@ def run_experiment(
             threads=threads,
             shard=shard,
             force=force,
+            max_memory=max_memory,
             progress=callback,
         )
         tables = {}

@@ -138,6 +138,7 @@ def run_experiment(
     threads: Optional[int] = None,
     shard: Union[str, Tuple[int, int], None] = None,
     force: bool = False,
+    max_memory: Union[int, str, None] = None,
     progress: Optional[Callable[[str, int], None]] = None,
 ) -> Dict[str, Any]:
     """The CLI's sweep driver: runs an experiment (TOML text or dict) into ``out``; returns what it did."""
