@@ -262,6 +262,23 @@ mod tests {
     }
 
     #[test]
+    fn a_refusal_of_one_directory_deletes_none_of_the_others() {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path();
+        claim(dir, OutputMarker::results(OutputKind::Run, &experiment(0.5)), false).unwrap();
+        // parts/ as rec-lambda writes it, and a q/ it did not write.
+        fs::create_dir(dir.join("parts")).unwrap();
+        fs::write(dir.join("parts/config.json"), "{}").unwrap();
+        fs::write(dir.join("parts/cell-00000-chunk-000000.json"), "{}").unwrap();
+        fs::create_dir(dir.join("q")).unwrap();
+        fs::write(dir.join("q/mine.txt"), "mine").unwrap();
+        let err = claim(dir, OutputMarker::results(OutputKind::Run, &experiment(0.9)), true).unwrap_err();
+        assert!(err.to_string().contains("q was not written by rec-lambda (it has no config.json)"), "{err}");
+        assert!(dir.join("parts/cell-00000-chunk-000000.json").exists(), "parts/ kept: q/ was refused first");
+        assert!(dir.join("q/mine.txt").exists());
+    }
+
+    #[test]
     fn reproduce_and_results_never_replace_each_other() {
         let tmp = tempfile::tempdir().unwrap();
         let (results, reproduction) = (tmp.path().join("r"), tmp.path().join("p"));
