@@ -15,7 +15,7 @@ use crate::run::{Learner, run_rng};
 use crate::settings::Values;
 use crate::stats::RunningStats;
 
-/// What [`run_chunks_observed`](super::run_chunks_observed) hands over at
+/// What [`run_chunk`](super::run_chunk) hands over at
 /// the end of every run: the run index and the agent as the run left it (its
 /// learned `Q(s,a)`).
 pub type RunObserver<'a> = &'a (dyn Fn(u64, &QLambda) + Sync);
@@ -48,7 +48,7 @@ pub(crate) struct Job<'a> {
     pub(super) goals: usize,
     /// Called after each run.
     pub(super) on_run_done: &'a (dyn Fn(u64) + Sync),
-    /// Handed each finished run's agent ([`run_chunks_observed`](super::run_chunks_observed)).
+    /// Handed each finished run's agent ([`run_chunk`](super::run_chunk)).
     pub(super) on_agent: Option<RunObserver<'a>>,
 }
 
