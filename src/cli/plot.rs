@@ -11,6 +11,7 @@ use rec_lambda_report::manifest::Manifest;
 use rec_lambda_report::paper::{self, Paper, Setup};
 use rec_lambda_report::plot::LineFigure;
 use rec_lambda_report::results::ResultsTable;
+use rec_lambda_sweep::output::SUMMARY_FILE;
 
 #[derive(Args)]
 pub struct PlotArgs {
@@ -51,7 +52,7 @@ pub fn plot(args: &PlotArgs) -> Result<()> {
     if !args.dir.is_dir() {
         bail!("{dir} is not a directory: give a results directory written by `rec-lambda run` or `reproduce`");
     }
-    if !args.dir.join("summary.csv").exists() {
+    if !args.dir.join(SUMMARY_FILE).exists() {
         bail!(
             "{dir} is not a results directory: it has neither summary.csv (written by `rec-lambda run`; a shard's \
              directory has none until `rec-lambda merge`) nor setup.json (written by `rec-lambda reproduce`)"

@@ -31,8 +31,9 @@ use rec_lambda_sweep::driver::TIMING_FILE;
 use serde::de::{DeserializeOwned, Error as _};
 use serde::{Deserialize, Deserializer};
 
-/// The name of the manifest in an output directory.
-pub const MANIFEST_FILE: &str = "manifest.json";
+/// The name of the manifest in an output directory (declared with the
+/// writer, in the sweep crate).
+pub use rec_lambda_sweep::output::MANIFEST_FILE;
 
 /// A problem reading `manifest.json` or `timing.json`.
 #[derive(Debug, thiserror::Error)]

@@ -18,6 +18,7 @@ use crate::claims::{self, Claim, Point, Verdict, compare};
 use crate::manifest::{Manifest, ManifestError, RunTiming};
 use crate::plot::{Band, HeatMapLabels, LineFigure, PlotError, Runs, heatmap};
 use crate::results::{ResultsError, ResultsTable, same_value};
+use rec_lambda_sweep::output::{STATES_FILE, SUMMARY_FILE};
 
 /// Which of the paper's figures.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -283,12 +284,12 @@ pub fn missing_results(dir: &Path) -> Result<Vec<String>, ResultsError> {
     let mut missing = Vec::new();
     let mut fixed = Vec::new();
     for (policy, fixed_dir) in fixed_dirs(dir) {
-        if fixed_dir.join("summary.csv").exists() {
+        if fixed_dir.join(SUMMARY_FILE).exists() {
             fixed.push((policy, ResultsTable::summary(&fixed_dir)?));
         } else {
             missing.push(format!(
                 "{}: the fixed-parameter sweep of {} is not there",
-                fixed_dir.join("summary.csv").display(),
+                fixed_dir.join(SUMMARY_FILE).display(),
                 policy.name()
             ));
         }
@@ -432,7 +433,7 @@ pub fn draw_figures(dir: &Path, paper: Paper) -> Result<Vec<Figure>, ReportError
     }
     for policy in PolicyKind::ALL {
         let fixed_dir = fixed_dir(dir, policy);
-        if !fixed_dir.join("summary.csv").exists() {
+        if !fixed_dir.join(SUMMARY_FILE).exists() {
             continue;
         }
         let fixed = ResultsTable::summary(&fixed_dir)?;
@@ -470,7 +471,7 @@ fn draw_heat_maps(
     lambda: &str,
     drawn: &mut Vec<PathBuf>,
 ) -> Result<Vec<Figure>, ReportError> {
-    let states = ResultsTable::read(dir.join("rec").join("states.csv"))?;
+    let states = ResultsTable::read(dir.join("rec").join(STATES_FILE))?;
     let alpha = summary.distinct("alpha")?.last().cloned().unwrap_or_default();
     let mut figures = Vec::new();
     for policy in PolicyKind::ALL {
@@ -553,7 +554,7 @@ pub fn fixed_comparisons(
     let mut comparisons = Vec::new();
     for (policy, fixed_dir) in fixed {
         let policy = *policy;
-        if !fixed_dir.join("summary.csv").exists() {
+        if !fixed_dir.join(SUMMARY_FILE).exists() {
             continue;
         }
         let fixed = ResultsTable::summary(fixed_dir)?;
@@ -675,7 +676,7 @@ pub fn check_claims_in(rec: &Path, fixed: &[PathBuf], paper: Paper) -> Result<Ve
             let mut all = claims::figure2(&rec)?;
             let fixed: Vec<ResultsTable> = fixed
                 .iter()
-                .filter(|d| d.join("summary.csv").exists())
+                .filter(|d| d.join(SUMMARY_FILE).exists())
                 .map(ResultsTable::summary)
                 .collect::<Result<_, _>>()?;
             all.push(claims::robustness(&rec, &fixed)?);

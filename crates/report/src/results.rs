@@ -11,6 +11,7 @@ use std::fs::File;
 use std::path::{Path, PathBuf};
 
 use rec_lambda::experiment::PolicyKind;
+use rec_lambda_sweep::output::{CURVES_FILE, SUMMARY_FILE};
 
 /// The settings column that names a cell's policy (the key
 /// `exploration.policy`).
@@ -157,7 +158,7 @@ impl ResultsTable {
     /// assert!(error.to_string().contains("rerun `rec-lambda run`"));
     /// ```
     pub fn summary(dir: impl AsRef<Path>) -> Result<Self, ResultsError> {
-        let table = Self::read(dir.as_ref().join("summary.csv"))?;
+        let table = Self::read(dir.as_ref().join(SUMMARY_FILE))?;
         if table.is_empty() {
             return Err(ResultsError::NoRows { path: table.path });
         }
@@ -170,7 +171,7 @@ impl ResultsTable {
     ///
     /// As [`read`](Self::read).
     pub fn curves(dir: impl AsRef<Path>) -> Result<Self, ResultsError> {
-        Self::read(dir.as_ref().join("curves.csv"))
+        Self::read(dir.as_ref().join(CURVES_FILE))
     }
 
     /// Parses CSV text; `path` is only the name errors give.

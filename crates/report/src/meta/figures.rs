@@ -12,6 +12,7 @@ use super::plan::{Compared, MetaTask, TaskSetup};
 use crate::claims::Point;
 use crate::plot::{Band, HeatMapLabels, LineFigure, heatmap};
 use crate::results::ResultsTable;
+use rec_lambda_sweep::output::STATES_FILE;
 
 /// A figure of the report.
 pub(super) struct Figure {
@@ -171,7 +172,7 @@ pub(super) fn heat_maps(dir: &Path, task: &TaskSetup) -> Result<Vec<Figure>, Met
     let task_dir = dir.join(&task.name);
     let mut figures = Vec::new();
     for learned in [MetaParam::Lambda, MetaParam::Alpha] {
-        let states = ResultsTable::read(task_dir.join(learned.experiments().0.name()).join("states.csv"))?;
+        let states = ResultsTable::read(task_dir.join(learned.experiments().0.name()).join(STATES_FILE))?;
         let (_, control_column) = learned.columns();
         let mut local = states.filter(control_column, "rec-local")?;
         if local.is_empty() {

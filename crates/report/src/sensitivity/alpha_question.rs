@@ -16,6 +16,7 @@ use super::text::{arm, per_step, percent, range, row_interval, sig, value_text};
 use super::variants::Choice;
 use crate::paper::ReportError;
 use crate::results::{ResultsError, ResultsTable};
+use rec_lambda_sweep::output::{STATES_FILE, SUMMARY_FILE};
 
 pub(super) fn write_alpha_question(
     md: &mut String,
@@ -165,7 +166,7 @@ fn write_mu(md: &mut String, lengths: &[(f64, &Outcome<'_>)]) -> Result<(), Repo
     );
     let mut near = [(0, 0); 2];
     for (steps, o) in lengths {
-        let states = ResultsTable::read(o.rec_dir.join("states.csv"))?;
+        let states = ResultsTable::read(o.rec_dir.join(STATES_FILE))?;
         let (first, last) = lambda_ends(&o.summary)?;
         for policy in PolicyKind::ALL {
             let start = rec_start(o.manifest.as_ref(), policy);
@@ -210,7 +211,7 @@ fn write_fixed_at_start(md: &mut String, baseline: &Outcome<'_>) -> Result<(), R
     let _ = writeln!(md, "| policy | λ | REC-local | fixed at μ₀ | best fixed value |\n|---|---|---|---|---|");
     let rec_rows = rows(&baseline.summary)?;
     for (policy, dir) in &baseline.fixed {
-        if !dir.join("summary.csv").exists() {
+        if !dir.join(SUMMARY_FILE).exists() {
             continue;
         }
         let table = ResultsTable::summary(dir)?;
@@ -330,7 +331,7 @@ fn write_why_below_random(
     else {
         return Ok(());
     };
-    let states = ResultsTable::read(baseline.rec_dir.join("states.csv"))?;
+    let states = ResultsTable::read(baseline.rec_dir.join(STATES_FILE))?;
     let facts = |alpha: f64| -> Result<Vec<CellFacts>, ResultsError> {
         diagnosis
             .iter()

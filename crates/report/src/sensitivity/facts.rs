@@ -18,6 +18,7 @@ use crate::claims::{Claim, Verdict, compare};
 use crate::manifest::{MANIFEST_FILE, Manifest};
 use crate::paper::{self, FixedComparison, FixedValue, Paper, ReportError};
 use crate::results::{ResultsError, ResultsTable};
+use rec_lambda_sweep::output::SUMMARY_FILE;
 
 /// The crawling robot's best average reward per step (MODEL.md §4.1), the
 /// core's.
@@ -81,7 +82,7 @@ pub(super) fn outcomes<'a>(layout: &Layout, plan: &'a Plan, paper: Paper) -> Res
         let comparisons = paper::fixed_comparisons(&summary, &fixed)?;
         let random_dir = layout.random_dir(paper, variant);
         let random =
-            if random_dir.join("summary.csv").exists() { Some(ResultsTable::summary(&random_dir)?) } else { None };
+            if random_dir.join(SUMMARY_FILE).exists() { Some(ResultsTable::summary(&random_dir)?) } else { None };
         let manifest = if rec.join(MANIFEST_FILE).exists() { Some(Manifest::read(&rec)?) } else { None };
         all.push(Outcome { variant, rec_dir: rec, fixed, claims, summary, comparisons, random, manifest });
     }
