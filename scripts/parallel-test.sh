@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Tests docs/SWEEPS.md's GNU parallel recipe, scripts/parallel-sweep.sh: a small sweep in 3 shards,
-# run from outside the repository, must merge into summary.csv, curves.csv and states.csv
+# run from outside the repository, must merge into summary.csv, runs.csv, curves.csv and states.csv
 # identical byte for byte to an unsharded run's; and with one shard failing, the recipe must
 # fail without writing merged results. Installs Debian's parallel when absent.
 #
@@ -27,13 +27,13 @@ cd "$tmp"
 "$bin" run "${sweep[@]}" --threads 1 --out whole >whole.out 2>&1 || { cat whole.out >&2; exit 1; }
 
 mkdir ok && (cd ok && REC_LAMBDA=$bin SHARDS=3 "$repo/scripts/parallel-sweep.sh" "${sweep[@]}" </dev/null)
-for f in summary.csv curves.csv states.csv manifest.json; do
+for f in summary.csv runs.csv curves.csv states.csv manifest.json; do
     if ! cmp "whole/$f" "ok/results/crawler/$f"; then
         echo "parallel-test: merged $f differs from the unsharded run's" >&2
         exit 1
     fi
 done
-echo "parallel-test: ok: 3 shards merged into summary.csv, curves.csv, states.csv, manifest.json identical to the unsharded run's"
+echo "parallel-test: ok: 3 shards merged into summary.csv, runs.csv, curves.csv, states.csv, manifest.json identical to the unsharded run's"
 
 # One shard fails: the recipe must exit non-zero before merging.
 cat >failing <<EOS

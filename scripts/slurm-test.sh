@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Tests docs/SWEEPS.md's Slurm recipe, scripts/slurm/sweep.sbatch, on a private one-node Slurm
 # cluster on localhost: runs a small sweep as a 3-task job array through that file, merges the
-# shards, and compares summary.csv, curves.csv and states.csv byte for byte with an unsharded
+# shards, and compares summary.csv, runs.csv, curves.csv and states.csv byte for byte with an unsharded
 # run. Installs Slurm and MUNGE from Debian's packages when they are absent (needs root, as the
 # daemons do). Everything else (slurm.conf, MUNGE key and socket, state, spool, logs, results)
 # lives in one temporary folder; nothing goes to /etc. The daemons it starts are stopped on
@@ -264,10 +264,10 @@ if ((failed || !merged)); then
     exit 1
 fi
 
-for f in summary.csv curves.csv states.csv manifest.json; do
+for f in summary.csv runs.csv curves.csv states.csv manifest.json; do
     if ! cmp "$tmp/whole/$f" "$tmp/merged/$f"; then
         echo "slurm-test: merged $f differs from the unsharded run's" >&2
         exit 1
     fi
 done
-say "ok: $tasks array tasks merged into summary.csv, curves.csv, states.csv, manifest.json identical to the unsharded run's"
+say "ok: $tasks array tasks merged into summary.csv, runs.csv, curves.csv, states.csv, manifest.json identical to the unsharded run's"

@@ -90,7 +90,7 @@ fn episodic_summary_and_curves_have_the_outcome_columns() {
 fn episodic_results_are_byte_identical_for_one_and_two_threads() {
     let dir = TempDir::new().unwrap();
     let (one, two) = (run_two_goals(&dir, "1"), run_two_goals(&dir, "2"));
-    for name in ["summary.csv", "curves.csv", "states.csv"] {
+    for name in ["summary.csv", "runs.csv", "curves.csv", "states.csv"] {
         assert_eq!(fs::read(one.join(name)).unwrap(), fs::read(two.join(name)).unwrap(), "{name}");
     }
 }

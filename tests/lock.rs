@@ -17,7 +17,7 @@ use tempfile::TempDir;
 const LONG: [&str; 6] = ["--runs", "16", "--set", "run.steps=10000", "--threads", "1"];
 
 fn assert_same_results(a: &Path, b: &Path) {
-    for name in ["summary.csv", "curves.csv", "states.csv"] {
+    for name in ["summary.csv", "runs.csv", "curves.csv", "states.csv"] {
         assert!(fs::read(a.join(name)).unwrap() == fs::read(b.join(name)).unwrap(), "{name} differs");
     }
 }

@@ -48,7 +48,7 @@ fn parts(out: &Path) -> usize {
 }
 
 fn assert_same_results(a: &Path, b: &Path) {
-    for name in ["summary.csv", "curves.csv", "states.csv"] {
+    for name in ["summary.csv", "runs.csv", "curves.csv", "states.csv"] {
         assert_eq!(fs::read(a.join(name)).unwrap(), fs::read(b.join(name)).unwrap(), "{name} differs");
     }
 }

@@ -1,12 +1,12 @@
-//! Golden outputs: the exact `summary.csv`, `curves.csv` and `states.csv` of
-//! small runs, checked in under `tests/golden/`. A change that legitimately
+//! Golden outputs: the exact `summary.csv`, `runs.csv`, `curves.csv` and
+//! `states.csv` of small runs, checked in under `tests/golden/`. A change that legitimately
 //! moves a number regenerates them with `REC_LAMBDA_BLESS=1 cargo test` and
 //! says why in its commit message.
 
 use std::fs;
 use std::path::{Path, PathBuf};
 
-const RESULT_FILES: [&str; 3] = ["summary.csv", "curves.csv", "states.csv"];
+const RESULT_FILES: [&str; 4] = ["summary.csv", "runs.csv", "curves.csv", "states.csv"];
 
 /// Where the golden copy of case `name` lives.
 fn golden_dir(name: &str) -> PathBuf {

@@ -7,7 +7,8 @@
 //! `summary.csv` has [`RUNS`], [`MEAN`], [`SEM`], [`CI95_LOW`], [`CI95_HIGH`];
 //! `curves.csv` has [`BIN`], [`END`], [`MEAN`], [`SEM`]; `states.csv` has
 //! [`STATE`]. Each further metric is followed by its standard error, in the
-//! column [`sem_column`] names.
+//! column [`sem_column`] names. `runs.csv` has [`RUN`] and each run's value
+//! of every summary metric, [`MEAN`] first, without standard errors.
 
 use rec_lambda::stats::RunningStats;
 use statrs::distribution::{ContinuousCDF, StudentsT};
@@ -67,6 +68,9 @@ pub const BIN: &str = "bin";
 pub const END: &str = "end";
 /// `states.csv`: the state's index, the first column after the settings.
 pub const STATE: &str = "state";
+/// `runs.csv`: the run's index in its cell, from 0, the first column after
+/// the settings.
+pub const RUN: &str = "run";
 
 /// The column holding the standard error of `metric`: [`SEM`] for [`MEAN`],
 /// `<metric>_sem` for every other metric.

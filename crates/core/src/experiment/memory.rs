@@ -35,6 +35,10 @@ pub struct CellMemory {
     pub stats: u64,
     /// One run's Q table, as kept for saving (`--save-q`).
     pub table: u64,
+    /// One run's summary metrics, which the statistics keep for every run
+    /// ([`CellStats::per_run`](super::CellStats::per_run)): add it once per
+    /// run to `stats`.
+    pub per_run: u64,
 }
 
 impl CellSpec {
@@ -84,7 +88,8 @@ impl CellSpec {
         let row = |metrics: usize| (size_of::<Vec<RunningStats>>() + metrics * size_of::<RunningStats>()) as u64;
         let bins = self.horizon.bins(self.curve_bin) as u64;
         let stats = s * row(names.state.len()) + bins * row(names.curve.len()) + row(names.summary.len());
-        Ok(CellMemory { states, actions, chunk: 2 * learner + traces, stats, table })
+        let per_run = (names.summary.len() * size_of::<f64>()) as u64;
+        Ok(CellMemory { states, actions, chunk: 2 * learner + traces, stats, table, per_run })
     }
 }
 

@@ -183,6 +183,11 @@ fn state_metrics(count: usize) -> Vec<String> {
 pub struct CellStats {
     /// Per summary metric.
     pub summary: Vec<RunningStats>,
+    /// Every run's summary metrics, run after run: run `r`'s value of
+    /// metric `m` is `per_run[r * summary.len() + m]`, the values `summary`
+    /// holds the mean and variance of (for `runs.csv`, and any statistic a
+    /// user computes later).
+    pub per_run: Vec<f64>,
     /// Per bin, per curve metric.
     pub curve: Vec<Vec<RunningStats>>,
     /// Per state, per state metric, at the end of the runs.
@@ -197,6 +202,7 @@ impl CellStats {
         Self {
             states: vec![vec![RunningStats::default(); names.state.len()]; states],
             summary: vec![RunningStats::default(); names.summary.len()],
+            per_run: Vec::new(),
             curve: vec![vec![RunningStats::default(); names.curve.len()]; bins],
             agent_steps: 0,
         }
@@ -207,9 +213,27 @@ impl CellStats {
         self.summary.first().map_or(0, RunningStats::count)
     }
 
+    /// Records a finished run: its value of every summary metric, in order.
+    pub fn push_run(&mut self, values: impl IntoIterator<Item = f64>) {
+        let before = self.per_run.len();
+        for (stat, value) in self.summary.iter_mut().zip(values) {
+            stat.push(value);
+            self.per_run.push(value);
+        }
+        debug_assert_eq!(self.per_run.len() - before, self.summary.len(), "one value per summary metric");
+    }
+
+    /// Run `run`'s summary metrics (`run` counted from the first run these
+    /// statistics hold).
+    pub fn run_values(&self, run: usize) -> &[f64] {
+        let width = self.summary.len();
+        &self.per_run[run * width..(run + 1) * width]
+    }
+
     /// Adds `other`'s runs after this one's.
     pub fn merge(&mut self, other: &CellStats) {
         merge_all(&mut self.summary, &other.summary);
+        self.per_run.extend_from_slice(&other.per_run);
         self.agent_steps += other.agent_steps;
         for (mine, theirs) in self.curve.iter_mut().zip(&other.curve).chain(self.states.iter_mut().zip(&other.states)) {
             merge_all(mine, theirs);
@@ -271,7 +295,7 @@ impl ContinuingRecorder {
 
     /// Closes the run.
     pub fn finish(self, stats: &mut CellStats) {
-        stats.summary[0].push(self.total / self.steps as f64);
+        stats.push_run([self.total / self.steps as f64]);
         stats.agent_steps += self.steps;
     }
 }
@@ -324,8 +348,53 @@ impl EpisodicRecorder {
 
     /// Closes the run.
     pub fn finish(self, stats: &mut CellStats) {
-        for (stat, sum) in stats.summary.iter_mut().zip(&self.run_sums) {
-            stat.push(sum / self.episodes as f64);
+        stats.push_run(self.run_sums.iter().map(|sum| sum / self.episodes as f64));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_continuing_run_keeps_its_mean_reward_per_step() {
+        let names = MetricNames::continuing();
+        let mut stats = CellStats::new(&names, 1, 0);
+        for rewards in [[1.0, 2.0, 6.0], [0.0, 0.0, 3.0]] {
+            let mut run = ContinuingRecorder::new(3, 3);
+            for (t, r) in rewards.into_iter().enumerate() {
+                run.reward(t as u64, r, &mut stats);
+            }
+            run.finish(&mut stats);
         }
+        // (1 + 2 + 6) / 3 = 3 and (0 + 0 + 3) / 3 = 1: their mean is 2.
+        assert_eq!(stats.per_run, [3.0, 1.0]);
+        assert_eq!((stats.run_values(1), stats.summary[0].mean()), (&[1.0][..], 2.0));
+    }
+
+    #[test]
+    fn an_episodic_run_keeps_every_metric_and_merging_keeps_run_order() {
+        let names = MetricNames::episodic(&["left", "right"]);
+        let episode = |episode_return, length, end| Episode { episode_return, length, end };
+        let run = |episodes: &[Episode]| {
+            let mut stats = CellStats::new(&names, 1, 0);
+            let mut recorder = EpisodicRecorder::new(episodes.len() as u64, 10, 2);
+            for (i, e) in episodes.iter().enumerate() {
+                recorder.episode(i as u64, e, &mut stats);
+            }
+            recorder.finish(&mut stats);
+            stats
+        };
+        let mut first = run(&[episode(-10.0, 10, EpisodeEnd::Goal(1)), episode(-30.0, 30, EpisodeEnd::StepLimit)]);
+        let second = run(&[episode(-4.0, 4, EpisodeEnd::Goal(0))]);
+        // Columns: mean (return), rate of left, rate of right, timeout
+        // rate, length. Run 0: return (−10 − 30) / 2 = −20, right 1/2,
+        // timeout 1/2, length (10 + 30) / 2 = 20. Run 1: one left in 4.
+        assert_eq!(first.per_run, [-20.0, 0.0, 0.5, 0.5, 20.0]);
+        first.merge(&second);
+        assert_eq!(first.run_values(0), [-20.0, 0.0, 0.5, 0.5, 20.0]);
+        assert_eq!(first.run_values(1), [-4.0, 1.0, 0.0, 0.0, 4.0]);
+        // The summary is the mean of the kept values: (−20 − 4) / 2.
+        assert_eq!(first.summary[0].mean(), -12.0);
     }
 }

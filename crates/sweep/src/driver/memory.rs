@@ -14,7 +14,7 @@ use std::fmt;
 
 use crate::config::Experiment;
 use crate::output::parts::{WorkItem, chunk_count};
-use rec_lambda::experiment::CellMemory;
+use rec_lambda::experiment::{CHUNK_RUNS, CellMemory};
 
 /// The most chunks whose statistics are in memory at once, for `threads`
 /// threads: each thread's chunk and one more per thread waiting to be
@@ -96,7 +96,9 @@ pub fn estimate(
     let held = |item: &WorkItem| {
         let cell = &cells[item.cell];
         let chunks = item.chunks.len() as u64;
-        let totals = if item.chunks.len() == whole { cell.stats } else { chunks * cell.stats };
+        let runs = item.runs(experiment.runs).count() as u64;
+        let sets = if item.chunks.len() == whole { cell.stats } else { chunks * cell.stats };
+        let totals = sets.saturating_add(runs.saturating_mul(cell.per_run));
         // A table's values, then its CSV text (a row is about 48 bytes).
         let tables = if save_q { item.runs(experiment.runs).count() as u64 * cell.table * 7 } else { 0 };
         totals.saturating_add(tables)
@@ -106,12 +108,15 @@ pub fn estimate(
     let mut per_item: Vec<u64> = items.iter().map(held).collect();
     per_item.sort_unstable_by(|a, b| b.cmp(a));
     let items_held: u64 = per_item.iter().take(window as usize).fold(0, |a, &b| a.saturating_add(b));
-    let computing = (threads as u64).saturating_mul(max(&|c| c.chunk.saturating_add(c.stats)));
-    let waiting = window.saturating_mul(max(&|c| c.stats));
+    // A chunk's statistics keep its runs' summary metrics too.
+    let chunk_stats = |c: &CellMemory| c.stats.saturating_add(CHUNK_RUNS.saturating_mul(c.per_run));
+    let computing = (threads as u64).saturating_mul(max(&|c| c.chunk.saturating_add(chunk_stats(c))));
+    let waiting = window.saturating_mul(max(&chunk_stats));
     let compute = computing.saturating_add(waiting).saturating_add(items_held);
     // Writing the results: a cell's total and the part being read (a split
     // block's chunks).
-    let assemble = per_item.first().copied().unwrap_or(0).saturating_add(max(&|c| c.stats));
+    let largest_item = per_item.first().copied().unwrap_or(0);
+    let assemble = largest_item.saturating_mul(2);
     let (index, largest) = cells.iter().copied().enumerate().max_by_key(|(_, c)| c.states).unwrap_or_default();
     let labels = experiment.cells.get(index).map_or(&[][..], |c| &c.labels);
     let largest_cell = if labels.is_empty() {

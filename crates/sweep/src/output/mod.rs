@@ -1,4 +1,5 @@
-//! Result files: `summary.csv`, `curves.csv`, `states.csv` and `manifest.json`.
+//! Result files: `summary.csv`, `runs.csv`, `curves.csv`, `states.csv` and
+//! `manifest.json`.
 //!
 //! Numbers are written with Rust's shortest round-trip formatting, so reading
 //! a file back gives the same `f64` bits. Each file is written to a temporary
@@ -17,12 +18,14 @@ use std::path::{Path, PathBuf};
 use serde::Serialize;
 
 use crate::config::Experiment;
-use crate::schema::{self, BIN, CI95_HIGH, CI95_LOW, END, MEAN, RUNS, STATE, sem_column};
+use crate::schema::{self, BIN, CI95_HIGH, CI95_LOW, END, MEAN, RUN, RUNS, STATE, sem_column};
 use rec_lambda::experiment::{CellStats, Horizon, MetricNames};
 use rec_lambda::stats::RunningStats;
 
 /// `summary.csv`: one row per cell.
 pub const SUMMARY_FILE: &str = "summary.csv";
+/// `runs.csv`: one row per cell and run.
+pub const RUNS_FILE: &str = "runs.csv";
 /// `curves.csv`: one row per cell and curve bin.
 pub const CURVES_FILE: &str = "curves.csv";
 /// `states.csv`: one row per cell and state.
@@ -30,7 +33,7 @@ pub const STATES_FILE: &str = "states.csv";
 /// `manifest.json`: the experiment as run.
 pub const MANIFEST_FILE: &str = "manifest.json";
 /// Every file [`write_results`] writes.
-pub const RESULT_FILES: [&str; 4] = [SUMMARY_FILE, CURVES_FILE, STATES_FILE, MANIFEST_FILE];
+pub const RESULT_FILES: [&str; 5] = [SUMMARY_FILE, RUNS_FILE, CURVES_FILE, STATES_FILE, MANIFEST_FILE];
 
 /// The header of `summary.csv` for an experiment with these settings columns
 /// and metrics: the settings, then [`RUNS`], [`MEAN`] with its standard error
@@ -42,6 +45,15 @@ pub fn summary_header(columns: &[String], names: &MetricNames) -> Vec<String> {
     for name in &names.summary[1..] {
         header.extend(with_sem(name));
     }
+    header
+}
+
+/// The header of `runs.csv`: the settings, then [`RUN`] and every summary
+/// metric ([`MEAN`] first), one value per run (see [`schema`]).
+pub fn runs_header(columns: &[String], names: &MetricNames) -> Vec<String> {
+    let mut header = columns.to_vec();
+    header.push(RUN.into());
+    header.extend(names.summary.iter().cloned());
     header
 }
 
@@ -62,7 +74,7 @@ fn with_sem(metric: &str) -> [String; 2] {
 }
 
 /// Writes the result files of `experiment` into `dir` (created if needed):
-/// `summary.csv`, `curves.csv`, `states.csv` and `manifest.json`.
+/// `summary.csv`, `runs.csv`, `curves.csv`, `states.csv` and `manifest.json`.
 /// `stats[i]` belongs to `experiment.cells[i]`. [`ResultsWriter`] does the
 /// same one cell at a time.
 ///
@@ -92,6 +104,7 @@ pub struct ResultsWriter<'a> {
     dir: PathBuf,
     experiment: &'a Experiment,
     summary: csv::Writer<AtomicFile>,
+    runs: csv::Writer<AtomicFile>,
     curves: csv::Writer<AtomicFile>,
     states: csv::Writer<AtomicFile>,
     /// Cells written so far.
@@ -112,6 +125,7 @@ impl<'a> ResultsWriter<'a> {
             dir: dir.into(),
             experiment,
             summary: open(SUMMARY_FILE)?,
+            runs: open(RUNS_FILE)?,
             curves: open(CURVES_FILE)?,
             states: open(STATES_FILE)?,
             cells: 0,
@@ -123,6 +137,7 @@ impl<'a> ResultsWriter<'a> {
             states_header.extend(with_sem(name));
         }
         write_row(&mut writer.summary, summary_header(&experiment.columns, names))?;
+        write_row(&mut writer.runs, runs_header(&experiment.columns, names))?;
         write_row(&mut writer.curves, curves_header(&experiment.columns, names))?;
         write_row(&mut writer.states, states_header)?;
         Ok(writer)
@@ -146,6 +161,12 @@ impl<'a> ResultsWriter<'a> {
         row.extend([stats.runs().to_string(), num(main.mean()), num(main.sem()), num(low), num(high)]);
         row.extend(stats.summary[1..].iter().flat_map(mean_sem));
         write_row(&mut self.summary, row)?;
+        for run in 0..stats.runs() as usize {
+            let mut row = cell.labels.clone();
+            row.push(run.to_string());
+            row.extend(stats.run_values(run).iter().map(|&v| num(v)));
+            write_row(&mut self.runs, row)?;
+        }
         let length = match cell.spec.horizon {
             Horizon::Steps { steps } => steps,
             Horizon::Episodes { episodes, .. } => episodes,
@@ -180,7 +201,7 @@ impl<'a> ResultsWriter<'a> {
     /// If not every cell was written.
     pub fn finish(self) -> Result<(), OutputError> {
         assert_eq!(self.cells, self.experiment.cells.len(), "every cell's statistics are written");
-        for csv in [self.summary, self.curves, self.states] {
+        for csv in [self.summary, self.runs, self.curves, self.states] {
             commit(csv)?;
         }
         let manifest = manifest_json(self.experiment, &self.experiment.metrics, self.agent_steps);
