@@ -47,7 +47,7 @@ def assert_tables_equal(a: Table, b: Table):
 def test_arrays_equal_the_cli_csvs(tiny, tmp_path, cli):
     cli("run", tiny, "--out", tmp_path / "cli", "--runs", 9, "--set", "agent.lambda=[0, 0.5]", "--threads", 2)
     res = run_experiment(tiny, runs=9, set={"agent.lambda": [0, 0.5]}, threads=1, out=tmp_path / "py", progress=False)
-    for name in ("summary", "curves", "states"):
+    for name in ("summary", "runs", "curves", "states"):
         assert (tmp_path / "cli" / f"{name}.csv").read_bytes() == (tmp_path / "py" / f"{name}.csv").read_bytes()
         assert_tables_equal(getattr(res, name), Table.read_csv(tmp_path / "cli" / f"{name}.csv"))
     assert res.summary.n_rows == 4
@@ -71,6 +71,17 @@ def test_episodic_dict_equals_cli(tmp_path, cli):
     for name in ("summary", "curves"):
         assert (tmp_path / "cli" / f"{name}.csv").read_bytes() == (tmp_path / "py" / f"{name}.csv").read_bytes()
     assert "right_goal_rate" in res.summary.columns
+
+
+def test_runs_are_the_per_run_scores_the_summary_averages(tiny):
+    res = run_experiment(tiny, progress=False)
+    runs = res.runs
+    assert runs.columns[-2:] == ["run", "mean"] and runs.n_rows == 4 * 10
+    for cell in range(4):
+        scores = runs["mean"][cell * 10 : (cell + 1) * 10]
+        assert list(runs["run"][cell * 10 : (cell + 1) * 10]) == list(range(10))
+        assert np.isclose(scores.mean(), res.summary["mean"][cell], rtol=1e-12, atol=0)
+        assert np.isclose(scores.std(ddof=1) / np.sqrt(10), res.summary["sem"][cell], rtol=1e-9, atol=0)
 
 
 def test_resume_and_temporary_output(tiny, tmp_path):

@@ -57,7 +57,7 @@ def keys() -> str:
 
 
 class Table(Mapping[str, np.ndarray]):
-    """The columns of one result file (``summary.csv``, ``curves.csv`` or ``states.csv``).
+    """The columns of one result file (``summary.csv``, ``runs.csv``, ``curves.csv`` or ``states.csv``).
 
     A read-only mapping from column name to a 1-D numpy array, in the file's
     column order. Numeric columns are float64 (int64 when every value is an
@@ -142,6 +142,8 @@ class Results:
     Attributes:
         summary: ``summary.csv``: one row per cell (its settings, then the
             measures over runs: mean, standard error, 95% interval, ...).
+        runs: ``runs.csv``: one row per cell and run (its settings, ``run``, then the run's ``mean`` and every
+            other summary metric): the per-run scores for IQM, bootstrap intervals or any test of your own.
         curves: ``curves.csv``: learning curves, one row per cell and bin.
         states: ``states.csv``: per-state end-of-run values (REC-local's μ,
             VDBE's ε), one row per cell and state; empty when no cell has any.
@@ -150,8 +152,11 @@ class Results:
         out: the output directory, or None when it was a temporary one.
     """
 
-    def __init__(self, summary: Table, curves: Table, states: Table, report: Dict[str, Any], out: Optional[Path]):
+    def __init__(
+        self, summary: Table, runs: Table, curves: Table, states: Table, report: Dict[str, Any], out: Optional[Path]
+    ):
         self.summary = summary
+        self.runs = runs
         self.curves = curves
         self.states = states
         self.report = report
@@ -160,7 +165,8 @@ class Results:
     def __repr__(self) -> str:
         return (
             f"Results({self.report.get('name')!r}: {self.report.get('cells')} cells x {self.report.get('runs')} runs; "
-            f"summary {self.summary.n_rows} rows, curves {self.curves.n_rows}, states {self.states.n_rows})"
+            f"summary {self.summary.n_rows} rows, runs {self.runs.n_rows}, curves {self.curves.n_rows}, "
+            f"states {self.states.n_rows})"
         )
 
 
@@ -250,8 +256,8 @@ def run_experiment(
             installed, else a plain one); True or False force it; or a tqdm-like class called with ``total=``.
 
     Returns:
-        :class:`Results` with ``summary``, ``curves`` and ``states`` as :class:`Table` (columns as numpy arrays,
-        equal to the CSV files' values) and ``report``.
+        :class:`Results` with ``summary``, ``runs``, ``curves`` and ``states`` as :class:`Table` (columns as numpy
+        arrays, equal to the CSV files' values) and ``report``.
 
     Raises:
         ValueError: an unknown key, a value out of range, a missing setting (the CLI's messages).
@@ -302,12 +308,14 @@ def run_experiment(
             progress=callback,
         )
         tables = {}
-        for name in ("summary", "curves", "states"):
+        for name in ("summary", "runs", "curves", "states"):
             path = out_dir / f"{name}.csv"
             tables[name] = Table.read_csv(path) if path.exists() else Table({}, None)
             if tmp is not None:
                 tables[name].path = None
-        return Results(tables["summary"], tables["curves"], tables["states"], dict(report), None if tmp else out_dir)
+        return Results(
+            tables["summary"], tables["runs"], tables["curves"], tables["states"], dict(report), None if tmp else out_dir
+        )
     finally:
         if tmp is not None:
             tmp.cleanup()
