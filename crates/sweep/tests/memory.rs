@@ -79,8 +79,12 @@ run = {{ runs = 16, episodes = 1, max_episode_steps = 200 }}
 /// The peak heap of running `experiment` on `threads` threads, above what
 /// was live before, and the prediction less its fixed allowance.
 fn measure(experiment: &Experiment, threads: usize) -> (u64, u64) {
+    measure_in(&TempDir::new().unwrap(), experiment, threads)
+}
+
+/// [`measure`], into `out` (which may hold parts to resume from).
+fn measure_in(out: &TempDir, experiment: &Experiment, threads: usize) -> (u64, u64) {
     let estimate = driver::estimate(experiment, &plan(experiment, 1), threads, false).unwrap();
-    let out = TempDir::new().unwrap();
     let options = RunOptions::new(out.path()).threads(threads);
     let before = LIVE.load(Ordering::Relaxed);
     PEAK.store(before, Ordering::Relaxed);
@@ -108,4 +112,20 @@ fn the_peak_does_not_grow_with_the_finished_cells() {
     // Four times the cells: the same few in memory at a time (the window
     // of the scheduler, then one cell while the results are written).
     assert!(eight <= two + two / 4, "2 cells: peak {two} bytes; 8 cells: {eight}");
+}
+
+/// Resuming used to read every part back into memory at once, and hit the
+/// same wall as the run; now it reads their headers, then one part at a
+/// time for the result files: a cell's total and the part being read.
+#[test]
+fn resuming_holds_one_cells_statistics_and_one_part() {
+    let _serial = SERIAL.lock().unwrap_or_else(|e| e.into_inner());
+    let (out, experiment) = (TempDir::new().unwrap(), car(8));
+    measure_in(&out, &experiment, 2);
+    let (resumed, _) = measure_in(&out, &experiment, 2);
+    let cell = driver::estimate(&experiment, &plan(&experiment, 1), 2, false).unwrap().largest;
+    let one_cell = cell.stats + experiment.runs * cell.per_run;
+    // Two cells' worth and one more for the reading's own buffers; all 8
+    // parts at once, as before, would be 8.
+    assert!(resumed <= 3 * one_cell, "resumed: peak {resumed} bytes; a cell's statistics: {one_cell}");
 }
