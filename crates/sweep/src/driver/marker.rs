@@ -136,8 +136,8 @@ pub enum OwnershipError {
     },
     /// The marker cannot be read as one.
     #[error(
-        "{path} is damaged or not rec-lambda's: if the directory holds only rec-lambda's output, delete the file \
-         and move the directory's contents away; otherwise choose another --out"
+        "{path} is damaged or not rec-lambda's, so rec-lambda cannot tell what the directory holds and will not \
+         write there: choose another --out"
     )]
     DamagedMarker {
         /// The marker file.
