@@ -226,3 +226,36 @@ fn a_plan_above_the_memory_budget_is_refused_before_anything_is_written() {
         .code(2)
         .stderr(predicate::str::contains("use a size such as 512M, 4G or 1.5GiB"));
 }
+
+/// A merge that fails while writing (here: a shard's part that does not
+/// read back) left every result file's `….tmp` behind; now only the marker
+/// and the lock.
+#[test]
+fn a_failed_merge_leaves_no_half_written_files() {
+    let dir = TempDir::new().unwrap();
+    let file = write(dir.path(), "a.toml", A);
+    let shards = [dir.path().join("s1"), dir.path().join("s2")];
+    for (i, shard) in shards.iter().enumerate() {
+        run(&file, shard, &["--shard", &format!("{}/2", i + 1)]).success();
+    }
+    let mut parts = fs::read_dir(shards[1].join("parts")).unwrap().map(|e| e.unwrap().path());
+    let part = parts.find(|p| p.file_name().unwrap().to_string_lossy().starts_with("cell-")).unwrap();
+    // Its header still reads (the merge starts writing), its statistics
+    // do not: as a part of an earlier build without per-run values.
+    let text = fs::read_to_string(&part).unwrap();
+    assert!(text.contains("\"per_run\""));
+    fs::write(&part, text.replace("\"per_run\"", "\"per_run_of_another_build\"")).unwrap();
+    let out = dir.path().join("merged");
+    rec_lambda()
+        .arg("merge")
+        .args(&shards)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("is damaged"));
+    let mut names: Vec<String> =
+        fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    names.sort();
+    assert_eq!(names, ["rec-lambda-output.json", "rec-lambda.lock"]);
+}
