@@ -1,7 +1,7 @@
 //! `manifest.json` and `timing.json` read back, typed: exactly the fields
 //! the reports and the command line (`plot`, `trace`) use.
 //!
-//! The sweep crate writes the manifest ([`write_results`]) from a borrowed,
+//! The sweep crate writes the manifest ([`ResultsWriter`]) from a borrowed,
 //! write-only view of the experiment, and the cells' specs it holds
 //! ([`CellSpec`]) serialise but do not read back (a user's task needs its
 //! registry), so the reports read their own subset: every field here is
@@ -20,7 +20,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
-//! [`write_results`]: rec_lambda_sweep::output::write_results
+//! [`ResultsWriter`]: rec_lambda_sweep::output::ResultsWriter
 //! [`CellSpec`]: rec_lambda::experiment::CellSpec
 
 use std::path::{Path, PathBuf};

@@ -32,7 +32,7 @@ pub const CURVES_FILE: &str = "curves.csv";
 pub const STATES_FILE: &str = "states.csv";
 /// `manifest.json`: the experiment as run.
 pub const MANIFEST_FILE: &str = "manifest.json";
-/// Every file [`write_results`] writes.
+/// Every file [`ResultsWriter`] writes.
 pub const RESULT_FILES: [&str; 5] = [SUMMARY_FILE, RUNS_FILE, CURVES_FILE, STATES_FILE, MANIFEST_FILE];
 
 /// The header of `summary.csv` for an experiment with these settings columns
@@ -73,33 +73,17 @@ fn with_sem(metric: &str) -> [String; 2] {
     [metric.into(), sem_column(metric)]
 }
 
-/// Writes the result files of `experiment` into `dir` (created if needed):
-/// `summary.csv`, `runs.csv`, `curves.csv`, `states.csv` and `manifest.json`.
-/// `stats[i]` belongs to `experiment.cells[i]`. [`ResultsWriter`] does the
-/// same one cell at a time.
+/// Writes the result files of an experiment into a directory (created if
+/// needed): `summary.csv`, `runs.csv`, `curves.csv`, `states.csv` and
+/// `manifest.json`, one cell at a time, so that only one cell's statistics
+/// need be in memory: the CSV files are streamed to temporary files and all
+/// renamed into place by [`finish`](Self::finish) (a writer dropped
+/// unfinished changes no result file).
 ///
 /// Every byte depends on the experiment and the statistics only, so a
 /// resumed run or a merge of shards writes the same files as one
 /// uninterrupted run; how an invocation went (threads, times) is the sweep
 /// driver's `timing.json`.
-///
-/// # Errors
-///
-/// `dir` cannot be created, or a file in it cannot be written or renamed
-/// into place; the error names the path.
-pub fn write_results(dir: &Path, experiment: &Experiment, stats: &[CellStats]) -> Result<(), OutputError> {
-    let mut writer = ResultsWriter::create(dir, experiment)?;
-    for cell in stats {
-        writer.cell(cell)?;
-    }
-    writer.finish()
-}
-
-/// The result files of [`write_results`], written one cell at a time, so
-/// that only one cell's statistics need be in memory: the CSV files are
-/// streamed to temporary files and all renamed into place by
-/// [`finish`](Self::finish) (a writer dropped unfinished changes no result
-/// file).
 pub struct ResultsWriter<'a> {
     dir: PathBuf,
     experiment: &'a Experiment,

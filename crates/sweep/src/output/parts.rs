@@ -362,25 +362,22 @@ impl PartStore {
         self.config_hash
     }
 
-    /// The part of `item` saved in this directory, if there is one of this
-    /// configuration; streamed from the file, so only its statistics are
-    /// held in memory.
+    /// Whether `item` is done, and how long it took: the header of its part
+    /// saved in this directory, if there is one of this configuration, read
+    /// without holding its statistics in memory ([`PartSource::load`] reads
+    /// those).
     ///
     /// # Errors
     /// The file exists but cannot be read or parsed; the error names it.
-    pub fn load(&self, item: &WorkItem) -> Result<Option<FinishedItem>, PartsError> {
-        let part: Option<FinishedItem> = read_part(&self.dir.join(item.file_name()))?;
-        Ok(part.filter(|p| p.config_hash == self.config_hash && p.item == *item))
-    }
-
-    /// [`load`](Self::load)'s header alone: whether `item` is done, and how
-    /// long it took, without reading its statistics into memory.
-    ///
-    /// # Errors
-    /// As [`load`](Self::load).
     pub fn load_header(&self, item: &WorkItem) -> Result<Option<PartHeader>, PartsError> {
         let header: Option<PartHeader> = read_part(&self.dir.join(item.file_name()))?;
         Ok(header.filter(|p| p.config_hash == self.config_hash && p.item == *item))
+    }
+
+    /// Where `item`'s part is saved in this directory (whether it is there or not).
+    pub fn source(&self, header: PartHeader) -> PartSource {
+        let path = self.dir.join(header.item.file_name());
+        PartSource { header, path }
     }
 
     /// Saves `part` atomically, streamed to its file.
@@ -454,14 +451,6 @@ impl PartSource {
             Some(_) => Err(PartsError::ForeignPart { path: self.path.clone() }),
             None => Err(read_error(&self.path)(std::io::ErrorKind::NotFound.into())),
         }
-    }
-}
-
-impl PartStore {
-    /// Where `item`'s part is saved in this directory (whether it is there or not).
-    pub fn source(&self, header: PartHeader) -> PartSource {
-        let path = self.dir.join(header.item.file_name());
-        PartSource { header, path }
     }
 }
 
@@ -569,14 +558,14 @@ mod tests {
         let path = out.path().join("parts").join(item.file_name());
 
         fs::write(&path, "not json").unwrap();
-        let damaged = store.load(item).unwrap_err();
+        let damaged = store.load_header(item).unwrap_err();
         assert!(matches!(damaged, PartsError::Damaged { .. }), "{damaged:?}");
         assert!(damaged.to_string().contains(&path.display().to_string()), "{damaged}");
         assert!(damaged.source().unwrap().is::<serde_json::Error>());
 
         fs::remove_file(&path).unwrap();
         fs::create_dir(&path).unwrap(); // a directory where the part should be
-        let unreadable = store.load(item).unwrap_err();
+        let unreadable = store.load_header(item).unwrap_err();
         assert!(matches!(unreadable, PartsError::Read { .. }), "{unreadable:?}");
         assert!(unreadable.source().unwrap().is::<std::io::Error>());
     }
