@@ -89,14 +89,11 @@ pub fn merge(inputs: &[PathBuf], out: &Path, force: bool) -> Result<MergeReport,
     Claim::check(out, marker, force)?.take()?;
     let tables_merged = tables.write(out)?;
     // Nothing is computed by a merge: every part was computed by a shard.
-    let records: Vec<ItemRecord> =
-        all.iter().map(|p| ItemRecord { cell: p.header.item.cell, seconds: p.header.seconds, fresh: false }).collect();
+    let records: Vec<ItemRecord> = all.iter().map(|p| ItemRecord::read_back(&p.header)).collect();
     let seconds = records.iter().map(|r| r.seconds).sum();
-    let mut timing = None;
-    results::write(out, &experiment, config.shards, &all, |agent_steps| {
-        timing.insert(Timing::new(&experiment, &records, 0, seconds, agent_steps)).clone()
+    let timing = results::write(out, &experiment, config.shards, &all, |agent_steps| {
+        Timing::new(&experiment, &records, 0, seconds, agent_steps)
     })?;
-    let timing = timing.expect("results::write makes the timing");
     Ok(MergeReport { experiment, inputs: inputs.len(), timing, tables_merged })
 }
 

@@ -11,10 +11,11 @@ use crate::output::parts::{AssembleError, PartSource, check_complete};
 use rec_lambda::experiment::StatsFold;
 
 /// Writes the result files of `experiment` into `out` from `parts`, which
-/// must cover its plan over `shards`, then `timing` with the agent steps of
-/// the results (returned). Each cell's parts are read and folded in chunk
-/// order, and its rows written, before the next cell's are read: memory
-/// holds one cell's statistics and one part at a time, however many cells.
+/// must cover its plan over `shards`, then the `timing.json` that `timing`
+/// makes from the agent steps of the results, and returns that timing.
+/// Each cell's parts are read and folded in chunk order, and its rows
+/// written, before the next cell's are read: memory holds one cell's
+/// statistics and one part at a time, however many cells.
 ///
 /// # Errors
 /// A part is missing, unreadable or damaged, the totals overflow, or a file
@@ -25,14 +26,13 @@ pub(super) fn write(
     shards: usize,
     parts: &[PartSource],
     timing: impl FnOnce(u64) -> Timing,
-) -> Result<u64, DriverError> {
+) -> Result<Timing, DriverError> {
     check_complete(experiment, shards, parts.iter().map(|p| &p.header.item)).map_err(AssembleError::from)?;
     let mut by_cell: Vec<Vec<&PartSource>> = vec![Vec::new(); experiment.cells.len()];
     for part in parts {
         by_cell[part.header.item.cell].push(part);
     }
     let mut writer = ResultsWriter::create(out, experiment)?;
-    let mut agent_steps = 0;
     for mut mine in by_cell {
         // Shards given twice hold the same parts: the first is folded.
         mine.sort_by_key(|p| p.header.item.chunks.start);
@@ -45,10 +45,9 @@ pub(super) fn write(
         }
         let stats =
             total.finish(0..experiment.runs).map_err(AssembleError::Numerical)?.expect("a planned cell has chunks");
-        agent_steps += stats.agent_steps;
         writer.cell(&stats)?;
     }
-    writer.finish()?;
-    timing(agent_steps).write(out)?;
-    Ok(agent_steps)
+    let timing = timing(writer.finish()?);
+    timing.write(out)?;
+    Ok(timing)
 }

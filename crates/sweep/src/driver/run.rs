@@ -12,8 +12,7 @@ use super::ownership::Claim;
 use super::progress::Progress;
 use super::results;
 use super::schedule::{self, Task};
-use super::timing::ItemRecord;
-use super::timing::Timing;
+use super::timing::{ItemRecord, Timing};
 use crate::config::Experiment;
 use crate::output::parts::{PartSource, PartStore, WorkItem, plan};
 use crate::output::q_tables::{self, TableStore, TablesConfig};
@@ -115,10 +114,9 @@ pub fn run(experiment: &Experiment, options: &RunOptions, progress: &dyn Progres
     let wall_time_seconds = start.elapsed().as_secs_f64();
     let computed = computed?;
     let tables_recomputed = tasks.iter().filter(|t| t.tables_only).count();
-    let mut records: Vec<ItemRecord> =
-        done.iter().map(|h| ItemRecord { cell: h.item.cell, seconds: h.seconds, fresh: false }).collect();
+    let mut records: Vec<ItemRecord> = done.iter().map(ItemRecord::read_back).collect();
     for (record, header) in computed.records {
-        // A recomputation for tables only is timed, but its part was read back.
+        // A recomputation for tables only is left out: its part was read back.
         if record.fresh {
             records.push(record);
             done.extend(header);
@@ -127,9 +125,11 @@ pub fn run(experiment: &Experiment, options: &RunOptions, progress: &dyn Progres
     let timing = Timing::new(experiment, &records, threads, wall_time_seconds, computed.agent_steps);
     let resumed = items.len() - tasks.iter().filter(|t| !t.tables_only).count();
     let results_written = options.shard.is_none();
-    if results_written {
+    let timing = if results_written {
         let sources: Vec<PartSource> = done.into_iter().map(|header| store.source(header)).collect();
-        results::write(out, experiment, shards, &sources, |_| timing.clone())?;
-    }
+        results::write(out, experiment, shards, &sources, |_| timing)?
+    } else {
+        timing
+    };
     Ok(RunReport { items: items.len(), resumed, timing, results_written, tables_recomputed })
 }

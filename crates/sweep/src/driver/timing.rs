@@ -5,6 +5,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::config::Experiment;
+use crate::output::parts::PartHeader;
 use crate::output::write_atomically;
 
 use super::error::DriverError;
@@ -55,6 +56,14 @@ pub(super) struct ItemRecord {
     pub seconds: f64,
     /// Computed by this invocation, not read back.
     pub fresh: bool,
+}
+
+impl ItemRecord {
+    /// The record of a part read back (resumed, or merged from a shard):
+    /// its compute time as saved, not computed now.
+    pub(super) fn read_back(header: &PartHeader) -> Self {
+        Self { cell: header.item.cell, seconds: header.seconds, fresh: false }
+    }
 }
 
 impl Timing {

@@ -176,20 +176,22 @@ impl<'a> ResultsWriter<'a> {
         Ok(())
     }
 
-    /// Writes `manifest.json` and renames every file into place.
+    /// Writes `manifest.json` and renames every file into place; returns the
+    /// agent steps of all the cells' runs, as the manifest records them.
     ///
     /// # Errors
     /// A file cannot be written or renamed; the error names it.
     ///
     /// # Panics
     /// If not every cell was written.
-    pub fn finish(self) -> Result<(), OutputError> {
+    pub fn finish(self) -> Result<u64, OutputError> {
         assert_eq!(self.cells, self.experiment.cells.len(), "every cell's statistics are written");
         for csv in [self.summary, self.runs, self.curves, self.states] {
             commit(csv)?;
         }
         let manifest = manifest_json(self.experiment, &self.experiment.metrics, self.agent_steps);
-        write_atomically(&self.dir.join(MANIFEST_FILE), &manifest)
+        write_atomically(&self.dir.join(MANIFEST_FILE), &manifest)?;
+        Ok(self.agent_steps)
     }
 }
 
