@@ -225,6 +225,15 @@ impl Experiment {
     pub fn total_steps(&self) -> u64 {
         self.cells.iter().fold(0, |total, c| total.saturating_add(c.spec.steps_per_run().saturating_mul(self.runs)))
     }
+
+    /// Cell `cell`'s settings as `column = value, …`, for messages.
+    ///
+    /// # Panics
+    /// If there is no such cell.
+    pub fn describe_cell(&self, cell: usize) -> String {
+        let labels = &self.cells[cell].labels;
+        self.columns.iter().zip(labels).map(|(c, v)| format!("{c} = {v}")).collect::<Vec<_>>().join(", ")
+    }
 }
 
 /// Collects every leaf setting as `dotted.path ↦ value`; a table is a section

@@ -100,7 +100,7 @@ pub fn estimate(
         let sets = if item.chunks.len() == whole { cell.stats } else { chunks * cell.stats };
         let totals = sets.saturating_add(runs.saturating_mul(cell.per_run));
         // A table's values, then its CSV text (a row is about 48 bytes).
-        let tables = if save_q { item.runs(experiment.runs).count() as u64 * cell.table * 7 } else { 0 };
+        let tables = if save_q { runs * cell.table * 7 } else { 0 };
         totals.saturating_add(tables)
     };
     let window = window(threads) as u64;
@@ -118,12 +118,8 @@ pub fn estimate(
     let largest_item = per_item.first().copied().unwrap_or(0);
     let assemble = largest_item.saturating_mul(2);
     let (index, largest) = cells.iter().copied().enumerate().max_by_key(|(_, c)| c.states).unwrap_or_default();
-    let labels = experiment.cells.get(index).map_or(&[][..], |c| &c.labels);
-    let largest_cell = if labels.is_empty() {
-        "the only one".into()
-    } else {
-        experiment.columns.iter().zip(labels).map(|(c, v)| format!("{c} = {v}")).collect::<Vec<_>>().join(", ")
-    };
+    // An experiment read from a file has cells; one built by hand may not.
+    let largest_cell = if cells.is_empty() { String::new() } else { experiment.describe_cell(index) };
     Ok(MemoryEstimate { bytes: compute.max(assemble).saturating_add(BASE_BYTES), threads, largest_cell, largest })
 }
 

@@ -271,9 +271,6 @@ impl Work<'_> {
     }
 
     fn numerical(&self, item: &WorkItem, source: NumericalError) -> DriverError {
-        let cell = &self.experiment.cells[item.cell];
-        let settings: Vec<String> =
-            self.experiment.columns.iter().zip(&cell.labels).map(|(c, v)| format!("{c} = {v}")).collect();
-        DriverError::Numerical { cell: settings.join(", "), source }
+        DriverError::Numerical { cell: self.experiment.describe_cell(item.cell), source }
     }
 }
