@@ -55,10 +55,8 @@ pub struct ReproduceArgs {
 /// Runs the chosen reproduction's experiments, then draws and reports.
 pub fn reproduce(args: &ReproduceArgs) -> Result<()> {
     let threads = thread_count(args.threads)?;
-    // Each figure's own run refuses its subdirectory; the base is refused
-    // here, where the figures and the report go.
-    // A reproduction's directory is marked as one; its experiments' own
-    // directories inside it are marked by the runs.
+    // The base, where the figures and the report go, is claimed here as a
+    // reproduction's; each experiment's run claims its own subdirectory.
     driver::Claim::check(&args.out, driver::OutputMarker::reproduce(), false)?.take()?;
     let (out, quick, seed) = (&args.out, args.quick, args.seed);
     match args.which {
