@@ -2,6 +2,7 @@
 
 mod common;
 use common::rec_lambda;
+use common::tree::paths;
 
 use std::fs;
 use std::path::Path;
@@ -259,23 +260,6 @@ fn other_bad_input_is_rejected_with_the_setting_named() {
     assert_rejected("name = \"x\"\n[agent\n", &[], "TOML");
 }
 
-/// Every file and directory under `dir`, relative to it, sorted.
-fn tree(dir: &Path) -> Vec<std::path::PathBuf> {
-    let mut found = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(here) = stack.pop() {
-        for entry in fs::read_dir(&here).unwrap() {
-            let path = entry.unwrap().path();
-            if path.is_dir() {
-                stack.push(path.clone());
-            }
-            found.push(path.strip_prefix(dir).unwrap().to_path_buf());
-        }
-    }
-    found.sort();
-    found
-}
-
 /// A one-cell experiment of one short run.
 const TINY: &str = r#"
 name = "tiny"
@@ -324,7 +308,7 @@ fn a_seed_beyond_the_largest_names_the_largest() {
         .assert()
         .code(2)
         .stderr(predicate::str::contains("9223372036854775807"));
-    assert!(tree(dir.path()).is_empty());
+    assert!(paths(dir.path()).is_empty());
     // The largest seed itself is a seed.
     let file = write_experiment(&dir, TINY);
     let out = dir.path().join("out");
@@ -364,7 +348,7 @@ fn a_name_must_be_one_safe_path_component() {
                     .and(predicate::str::contains("letters, digits"))
                     .and(predicate::str::contains("--out")),
             );
-        assert_eq!(tree(dir.path()), [Path::new("a"), Path::new("a/b"), Path::new("experiment.toml")], "{bad:?}");
+        assert_eq!(paths(dir.path()), [Path::new("a"), Path::new("a/b"), Path::new("experiment.toml")], "{bad:?}");
     }
 }
 
@@ -386,7 +370,7 @@ fn two_shards(dir: &TempDir) -> (std::path::PathBuf, [std::path::PathBuf; 2]) {
 fn merge_refuses_a_shard_given_twice_and_an_output_among_its_inputs() {
     let dir = TempDir::new().unwrap();
     let (_, [sh1, sh2]) = two_shards(&dir);
-    let before = tree(dir.path());
+    let before = paths(dir.path());
     let merged = dir.path().join("merged");
     rec_lambda()
         .arg("merge")
@@ -411,7 +395,7 @@ fn merge_refuses_a_shard_given_twice_and_an_output_among_its_inputs() {
         .assert()
         .failure()
         .stderr(predicate::str::contains("is one of the shard directories being merged"));
-    assert_eq!(tree(dir.path()), before, "nothing written");
+    assert_eq!(paths(dir.path()), before, "nothing written");
     rec_lambda()
         .arg("merge")
         .args([&sh1, &sh2])
@@ -427,7 +411,7 @@ fn a_shard_is_refused_in_another_shards_directory_unless_forced() {
     let dir = TempDir::new().unwrap();
     let (file, [sh1, _]) = two_shards(&dir);
     let before = fs::read(sh1.join("parts/config.json")).unwrap();
-    let parts = tree(&sh1);
+    let parts = paths(&sh1);
     let shard_2_into_1 = || {
         let mut command = rec_lambda();
         command.args(["run", file.to_str().unwrap(), "--shard", "2/2", "--out"]).arg(&sh1);
@@ -438,7 +422,7 @@ fn a_shard_is_refused_in_another_shards_directory_unless_forced() {
             .and(predicate::str::contains("--force")),
     );
     assert_eq!(fs::read(sh1.join("parts/config.json")).unwrap(), before);
-    assert_eq!(tree(&sh1), parts, "nothing written");
+    assert_eq!(paths(&sh1), parts, "nothing written");
     // Its own shard resumes; --force discards the other's parts.
     rec_lambda()
         .args(["run", file.to_str().unwrap(), "--shard", "1/2", "--out"])

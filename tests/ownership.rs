@@ -4,8 +4,8 @@
 
 mod common;
 use common::rec_lambda;
+use common::tree::contents;
 
-use std::collections::BTreeMap;
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -30,23 +30,6 @@ fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
     let path = dir.join(name);
     fs::write(&path, text).unwrap();
     path
-}
-
-/// Every file under `dir` with its bytes.
-fn files(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
-    let mut found = BTreeMap::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for entry in fs::read_dir(&d).unwrap() {
-            let path = entry.unwrap().path();
-            if path.is_dir() {
-                stack.push(path);
-            } else {
-                found.insert(path.strip_prefix(dir).unwrap().to_path_buf(), fs::read(&path).unwrap());
-            }
-        }
-    }
-    found
 }
 
 fn run(file: &Path, out: &Path, extra: &[&str]) -> assert_cmd::assert::Assert {
@@ -100,14 +83,14 @@ fn a_directory_of_a_users_files_is_refused_even_with_force() {
     fs::create_dir_all(out.join("parts")).unwrap();
     write(&out, "summary.csv", "a user's table\n");
     write(&out, "parts/notes.txt", "a user's notes\n");
-    let before = files(&out);
+    let before = contents(&out);
     for extra in [&[][..], &["--force"]] {
         run(&file, &out, extra).failure().stderr(
             predicate::str::contains("not marked as rec-lambda's")
                 .and(predicate::str::contains("parts, summary.csv"))
                 .and(predicate::str::contains("choose another --out")),
         );
-        assert_eq!(files(&out), before, "nothing written, nothing deleted");
+        assert_eq!(contents(&out), before, "nothing written, nothing deleted");
     }
     let shards = [dir.path().join("s1"), dir.path().join("s2")];
     for (i, shard) in shards.iter().enumerate() {
@@ -121,7 +104,7 @@ fn a_directory_of_a_users_files_is_refused_even_with_force() {
         .assert()
         .failure()
         .stderr(predicate::str::contains("not marked as rec-lambda's"));
-    assert_eq!(files(&out), before);
+    assert_eq!(contents(&out), before);
 }
 
 /// `merge` over another experiment's results exited 0, overwrote them and
@@ -139,7 +122,7 @@ fn merge_over_another_experiments_results_is_refused_and_forced_whole() {
     for (i, shard) in shards.iter().enumerate() {
         run(&b, shard, &["--shard", &format!("{}/2", i + 1)]).success();
     }
-    let before = files(&out);
+    let before = contents(&out);
     let merge = |force: bool| {
         let mut command = rec_lambda();
         command.arg("merge").args(&shards).arg("--out").arg(&out);
@@ -152,7 +135,7 @@ fn merge_over_another_experiments_results_is_refused_and_forced_whole() {
         predicate::str::contains("holds the results of `a` written by rec-lambda run")
             .and(predicate::str::contains("--force to replace them")),
     );
-    assert_eq!(files(&out), before, "refused before anything was written");
+    assert_eq!(contents(&out), before, "refused before anything was written");
     merge(true).success();
     assert!(!out.join("parts").exists(), "the old experiment's parts are gone with its results");
     assert_eq!(marker(&out)["kind"], "merge");
@@ -175,16 +158,16 @@ fn run_of_another_configuration_over_merged_results_is_refused() {
     let b = write(dir.path(), "b.toml", &b());
     let a = write(dir.path(), "a.toml", A);
     let out = merged(dir.path(), &b, "merged");
-    let before = files(&out);
+    let before = contents(&out);
     run(&a, &out, &[]).failure().stderr(
         predicate::str::contains("holds the results of `b` written by rec-lambda merge")
             .and(predicate::str::contains("not this configuration")),
     );
-    assert_eq!(files(&out), before);
+    assert_eq!(contents(&out), before);
     // The same configuration is its own: the run resumes nothing (merged
     // directories keep no parts) and writes the same bytes.
     run(&b, &out, &[]).success();
-    assert_eq!(fs::read(out.join("summary.csv")).unwrap(), before[Path::new("summary.csv")]);
+    assert_eq!(Some(fs::read(out.join("summary.csv")).unwrap()), before[Path::new("summary.csv")]);
 }
 
 /// The two-goal car at 2000 × 2000 bins grew to 24 GB and was killed. Now

@@ -9,3 +9,6 @@ pub fn rec_lambda() -> Command {
 
 #[allow(dead_code)]
 pub mod golden;
+
+#[allow(dead_code)]
+pub mod tree;
