@@ -27,7 +27,7 @@ use std::path::{Path, PathBuf};
 use super::lock::DirLock;
 use super::marker::{MARKER_FILE, OutputMarker, OwnershipError};
 use super::out_dir::check_out;
-use crate::output::owned::Removal;
+use crate::output::owned::{Removal, some_names};
 use crate::output::parts;
 use crate::output::q_tables::{POLICY_DIR, Q_DIR, check_own_tables};
 use crate::output::{RESULT_FILES, write_atomically};
@@ -146,11 +146,7 @@ fn inspect(dir: &Path) -> Result<Contents, OwnershipError> {
     if entries.is_empty() {
         return Ok(Contents::Empty);
     }
-    entries.sort();
-    let more = entries.len().saturating_sub(5);
-    entries.truncate(5);
-    let more = if more > 0 { format!(" and {more} more") } else { String::new() };
-    Ok(Contents::Other(format!("{}{more}", entries.join(", "))))
+    Ok(Contents::Other(some_names(entries)))
 }
 
 /// Deletes rec-lambda's own results from `dir`: the result files and

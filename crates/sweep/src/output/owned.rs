@@ -75,10 +75,6 @@ impl Removal {
     /// # Errors
     /// [`RemoveError::NotWritten`], or the directory cannot be read.
     pub fn check(dir: &Path, ext: &str) -> Result<Self, RemoveError> {
-        let io = |path: &Path| {
-            let path = path.to_path_buf();
-            move |source| OutputError { path, source }
-        };
         let mut files = Vec::new();
         let mut others = Vec::new();
         for entry in fs::read_dir(dir).map_err(io(dir))? {
@@ -88,10 +84,7 @@ impl Removal {
             if is_file && is_written_name(&name, ext) { files.push(entry.path()) } else { others.push(name) }
         }
         if !others.is_empty() {
-            others.sort();
-            let shown = others.iter().take(5).cloned().collect::<Vec<_>>().join(", ");
-            let more = if others.len() > 5 { format!(" and {} more", others.len() - 5) } else { String::new() };
-            return Err(NotWritten { dir: dir.into(), why: format!("it holds {shown}{more}") }.into());
+            return Err(NotWritten { dir: dir.into(), why: format!("it holds {}", some_names(others)) }.into());
         }
         Ok(Self { dir: dir.into(), files })
     }
@@ -102,10 +95,6 @@ impl Removal {
     /// A file or the directory cannot be removed (a file put there since
     /// the check keeps the directory).
     pub fn apply(self) -> Result<(), RemoveError> {
-        let io = |path: &Path| {
-            let path = path.to_path_buf();
-            move |source| OutputError { path, source }
-        };
         for path in &self.files {
             fs::remove_file(path).map_err(io(path))?;
         }
@@ -121,4 +110,28 @@ impl Removal {
 /// [`RemoveError::NotWritten`], or the directory cannot be read or removed.
 pub fn remove_written(dir: &Path, ext: &str) -> Result<(), RemoveError> {
     Removal::check(dir, ext)?.apply()
+}
+
+/// A directory's entries `names` for a message, sorted: the first five, and
+/// how many more there are.
+///
+/// ```
+/// use rec_lambda_sweep::output::owned::some_names;
+/// let names = ["g", "f", "e", "d", "c", "b", "a"].map(String::from).to_vec();
+/// assert_eq!(some_names(names), "a, b, c, d, e and 2 more");
+/// assert_eq!(some_names(vec!["notes.txt".into()]), "notes.txt");
+/// ```
+pub fn some_names(mut names: Vec<String>) -> String {
+    const SHOWN: usize = 5;
+    names.sort();
+    let more = names.len().saturating_sub(SHOWN);
+    names.truncate(SHOWN);
+    let more = if more > 0 { format!(" and {more} more") } else { String::new() };
+    format!("{}{more}", names.join(", "))
+}
+
+/// The error of an I/O failure on `path`.
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> OutputError {
+    let path = path.to_path_buf();
+    move |source| OutputError { path, source }
 }
