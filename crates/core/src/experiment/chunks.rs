@@ -18,6 +18,18 @@ use crate::stats::{RunningStats, T_975_MAX};
 /// Runs per chunk: the unit of parallel work and of merging.
 pub const CHUNK_RUNS: u64 = 8;
 
+/// The runs of chunks `chunks` of a cell with `runs` runs: chunk `k` is
+/// runs `k·CHUNK_RUNS ..`, the last one cut at `runs`.
+///
+/// ```
+/// use rec_lambda::experiment::chunk_runs;
+/// assert_eq!(chunk_runs(0..1, 20), 0..8);
+/// assert_eq!(chunk_runs(1..3, 20), 8..20); // chunk 2 is runs 16..20
+/// ```
+pub fn chunk_runs(chunks: Range<usize>, runs: u64) -> Range<u64> {
+    (chunks.start as u64 * CHUNK_RUNS)..(chunks.end as u64 * CHUNK_RUNS).min(runs)
+}
+
 /// The statistics of runs `runs` of `cell`, in an experiment seeded `seed`.
 ///
 /// `on_run_done` is called after each run (from any thread), for progress.
@@ -105,8 +117,7 @@ pub fn run_chunk(
     on_run_done: &(dyn Fn(u64) + Sync),
     on_agent: Option<RunObserver<'_>>,
 ) -> Result<CellStats, NumericalError> {
-    let range = (chunk as u64 * CHUNK_RUNS)..((chunk as u64 + 1) * CHUNK_RUNS).min(runs);
-    run_range(cell, seed, range, &metric_names(cell), on_run_done, on_agent)
+    run_range(cell, seed, chunk_runs(chunk..chunk + 1, runs), &metric_names(cell), on_run_done, on_agent)
 }
 
 /// Runs each range of runs as one chunk, in parallel; results in range order.

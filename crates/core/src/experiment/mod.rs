@@ -29,7 +29,7 @@ mod record;
 mod registry;
 mod spec;
 
-pub use chunks::{CHUNK_RUNS, StatsFold, fold, run_cell, run_chunk};
+pub use chunks::{CHUNK_RUNS, StatsFold, chunk_runs, fold, run_cell, run_chunk};
 pub use controls::{
     ControlDecl, ControlKind, ControlSpec, DEFAULT_ADVANTAGE_CLIP, DEFAULT_SEGMENT_STEPS, EXPLORATION_CONTROL,
     EXPLORATION_VALUE, REC_ADVANTAGE, REC_ADVANTAGE_CLIP, REC_RHO, REC_SEGMENT_STEPS, REC_SETTINGS,

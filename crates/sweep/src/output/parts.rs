@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 use super::atomic::{AtomicFile, OutputError, write_atomically};
 use super::owned::{NotWritten, RemoveError, remove_written};
 use crate::config::Experiment;
-use rec_lambda::experiment::{CHUNK_RUNS, CellStats};
+use rec_lambda::experiment::{CHUNK_RUNS, CellStats, chunk_runs};
 
 /// The directory of parts inside an output directory.
 pub const PARTS_DIR: &str = "parts";
@@ -37,7 +37,7 @@ pub struct WorkItem {
 impl WorkItem {
     /// Its runs.
     pub fn runs(&self, total_runs: u64) -> Range<u64> {
-        (self.chunks.start as u64 * CHUNK_RUNS)..(self.chunks.end as u64 * CHUNK_RUNS).min(total_runs)
+        chunk_runs(self.chunks.clone(), total_runs)
     }
 
     fn file_name(&self) -> String {
