@@ -13,7 +13,7 @@
 use std::fmt;
 
 use crate::config::Experiment;
-use crate::output::parts::{WorkItem, chunk_count};
+use crate::output::parts::WorkItem;
 use rec_lambda::experiment::{CHUNK_RUNS, CellMemory};
 
 /// The most chunks whose statistics are in memory at once, for `threads`
@@ -90,14 +90,13 @@ pub fn estimate(
     save_q: bool,
 ) -> Result<MemoryEstimate, rec_lambda::settings::SettingError> {
     let cells: Vec<CellMemory> = experiment.cells.iter().map(|c| c.spec.memory()).collect::<Result<_, _>>()?;
-    let whole = chunk_count(experiment.runs);
     // Per item: its running total (or a split block's chunks), and its
     // tables while they are collected.
     let held = |item: &WorkItem| {
         let cell = &cells[item.cell];
         let chunks = item.chunks.len() as u64;
         let runs = item.runs(experiment.runs).count() as u64;
-        let sets = if item.chunks.len() == whole { cell.stats } else { chunks * cell.stats };
+        let sets = if item.is_whole_cell(experiment.runs) { cell.stats } else { chunks * cell.stats };
         let totals = sets.saturating_add(runs.saturating_mul(cell.per_run));
         // A table's values, then its CSV text (a row is about 48 bytes).
         let tables = if save_q { runs * cell.table * 7 } else { 0 };

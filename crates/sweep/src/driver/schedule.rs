@@ -22,7 +22,7 @@ use super::memory::window;
 use super::progress::Progress;
 use super::timing::ItemRecord;
 use crate::config::Experiment;
-use crate::output::parts::{FinishedItem, PartHeader, PartStore, WorkItem, chunk_count};
+use crate::output::parts::{FinishedItem, PartHeader, PartStore, WorkItem};
 use crate::output::q_tables::{RunTables, TableStore};
 use rec_lambda::agent::QLambda;
 use rec_lambda::experiment::{CellStats, NumericalError, RunObserver, StatsFold, run_chunk};
@@ -234,7 +234,7 @@ impl Work<'_> {
             // A whole cell keeps its merged total; a block of a split cell
             // keeps its chunks, so that `merge` can repeat the
             // single-machine sums.
-            if item.chunks == (0..chunk_count(self.experiment.runs)) {
+            if item.is_whole_cell(self.experiment.runs) {
                 state.fold.push(stats);
             } else {
                 state.chunks.push(stats);

@@ -40,6 +40,12 @@ impl WorkItem {
         chunk_runs(self.chunks.clone(), total_runs)
     }
 
+    /// Whether it is its cell's every chunk (of `total_runs` runs), not a
+    /// block of a cell split over shards.
+    pub fn is_whole_cell(&self, total_runs: u64) -> bool {
+        self.chunks == (0..chunk_count(total_runs))
+    }
+
     fn file_name(&self) -> String {
         format!("cell-{:05}-chunk-{:06}.json", self.cell, self.chunks.start)
     }

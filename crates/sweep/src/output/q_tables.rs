@@ -32,7 +32,7 @@ use serde::{Deserialize, Serialize};
 
 use super::atomic::{OutputError, write_atomically};
 use super::owned::{NotWritten, Removal, RemoveError, remove_written};
-use super::parts::{CRATE_VERSION, WorkItem, chunk_count, plan};
+use super::parts::{CRATE_VERSION, WorkItem, plan};
 use crate::config::Experiment;
 use rec_lambda::agent::QLambda;
 
@@ -201,7 +201,7 @@ pub fn greedy_action(values: &[f64]) -> usize {
 /// The file name of `item`'s tables: `cell-NNNNN.csv` for a whole cell of a
 /// `runs`-run experiment, `cell-NNNNN-chunk-CCCCCC.csv` for a block of one.
 pub fn file_name(item: &WorkItem, runs: u64) -> String {
-    if item.chunks == (0..chunk_count(runs)) {
+    if item.is_whole_cell(runs) {
         cell_file_name(item.cell)
     } else {
         format!("cell-{:05}-chunk-{:06}.csv", item.cell, item.chunks.start)
